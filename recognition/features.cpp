@@ -14,6 +14,13 @@ std::array<const char*, RegionFeatures::kCount> RegionFeatures::names() {
           "equiv_diameter", "perimeter",   "max_amplitude", "mean_amplitude"};
 }
 
+std::vector<double> RegionFeatures::values() const {
+  return {area_px,      filled_area_px, convex_area_px,
+          solidity,     major_axis_px,  minor_axis_px,
+          eccentricity, euler_number,   equivalent_diameter_px,
+          perimeter_px, max_amplitude,  mean_amplitude};
+}
+
 RegionFeatures region_features(const cv::Mat& mask_in, const cv::Mat& amplitude) {
   CV_Assert(mask_in.type() == CV_8U && amplitude.size() == mask_in.size() &&
             amplitude.channels() == 1);
@@ -73,6 +80,18 @@ RegionFeatures region_features(const cv::Mat& mask_in, const cv::Mat& amplitude)
   f.max_amplitude = mxv;
   f.mean_amplitude = cv::mean(amp, mask)[0];
   return f;
+}
+
+RegionFeatures crop_features(const cv::Mat& crop, const CropFeatureConfig& cfg) {
+  CV_Assert(crop.type() == CV_32F);
+  cv::Mat mask = crop >= cfg.threshold_grey;
+  if (cfg.min_component_px > 1) {
+    cv::Mat labels, stats, centroids;
+    const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8);
+    for (int k = 1; k < n; ++k)
+      if (stats.at<int>(k, cv::CC_STAT_AREA) < cfg.min_component_px) mask.setTo(0, labels == k);
+  }
+  return region_features(mask, crop);
 }
 
 }  // namespace raysense::recognition

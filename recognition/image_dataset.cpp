@@ -22,6 +22,7 @@ ImageSample load_image_sample(const std::string& f, int size_px) {
     throw InputError(f, "", std::to_string(raw.channels()) + " channels", "a greyscale PNG");
   cv::Mat img, sized;
   raw.convertTo(img, CV_32F, raw.depth() == CV_16U ? 1.0 / 65535.0 : 1.0 / 255.0);
+  if (size_px <= 0) return {img, 0, f};
   cv::resize(img, sized, cv::Size(size_px, size_px), 0, 0, cv::INTER_AREA);
   return {sized, 0, f};
 }

@@ -23,7 +23,8 @@ struct ImageDataset {
   std::vector<ImageSample> samples;
 };
 
-// Loads DIR/<class>/*.png, resized to size_px × size_px (INTER_AREA). InputError when DIR has
+// Loads DIR/<class>/*.png, resized to size_px × size_px (INTER_AREA; size_px <= 0 keeps each
+// image's own size). InputError when DIR has
 // no class folders, a class folder is empty or an image is unreadable/not single-channel.
 // If expected_classes is non-empty the folder names must equal it (class mismatch = InputError).
 ImageDataset load_image_folder(const std::string& dir, int size_px,

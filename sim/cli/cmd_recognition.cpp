@@ -17,6 +17,7 @@
 #include "recognition/radio.h"
 #include "sensors/radar/presets.h"
 #include "sim/cli/cli_checks.h"
+#include "sim/cli/cmd_svm.h"
 #include "sim/cli/commands.h"
 #include "sim/core/atomic_file.h"
 #include "sim/core/error.h"
@@ -604,56 +605,67 @@ void add_train(CLI::App& app) {
       ->check(integer_in(0, 1024));
 #endif
   auto* det = add_train_detector(*cmd);
-  cmd->callback([o, det] {
-    if (det->parsed()) return;  // `train detector` did the work
+  auto* svm = add_train_svm(*cmd);
+  cmd->callback([o, det, svm] {
+    if (det->parsed() || svm->parsed()) return;  // `train detector` / `train svm` did the work
     if (o->data.empty())
-      throw InputError("", "data", "nothing", "DATA_DIR (A-ConvNet) or the `detector` subcommand");
+      throw InputError("", "data", "nothing",
+                       "DATA_DIR (A-ConvNet) or the `detector` or `svm` subcommand");
     if (o->output.empty()) throw InputError("", "--output", "nothing", "a model path");
     run_train(*o);
   });
 }
 
-// ---------------------------------------------------------------- predict (A-ConvNet)
+// ---------------------------------------------------------------- predict (A-ConvNet or SVM)
 struct PredictOptions {
-  std::string model, crops, output;
+  std::vector<std::string> args;  // MODEL CROPS_DIR, or CROPS_DIR with --svm
+  std::string svm, output;
 };
+
+void run_predict(const PredictOptions& o) {
+  namespace fs = std::filesystem;
+  const std::size_t want = o.svm.empty() ? 2 : 1;
+  if (o.args.size() != want)
+    throw InputError("", o.svm.empty() ? "MODEL CROPS_DIR" : "CROPS_DIR",
+                     std::to_string(o.args.size()) + " positional argument(s)",
+                     o.svm.empty() ? "MODEL CROPS_DIR (A-ConvNet) or --svm MODEL CROPS_DIR"
+                                   : "one, CROPS_DIR (the model is --svm's value)");
+  const std::string& crops = o.args.back();
+  if (!fs::is_directory(crops))
+    throw InputError(crops, "CROPS_DIR", "no such folder",
+                     "CROPS_DIR/<class>/*.png or CROPS_DIR/*.png");
+  if (!o.svm.empty()) return run_predict_svm(o.svm, crops, o.output);
+  const std::string& model = o.args[0];
+  if (!fs::is_regular_file(model))
+    throw InputError(model, "MODEL", "no such file", "model.pt from `raysense train`");
+#ifdef RAYSENSE_HAVE_CNN
+  check_output_file("--output", o.output);
+  const auto r = rec::cnn::run_predict_job(model, crops);
+  rec::cnn::write_predictions(o.output, model, r);
+  print_predictions(r, o.output);
+#else
+  throw RuntimeError(
+      "this raysense was built without LibTorch (RAYSENSE_WITH_TORCH=OFF): no A-ConvNet `predict` "
+      "(`predict --svm` works)");
+#endif
+}
 
 void add_predict(CLI::App& app) {
   auto o = std::make_shared<PredictOptions>();
   auto* cmd = app.add_subcommand(
       "predict",
-      "Classify image crops with an A-ConvNet model from `raysense train` (class + scores); "
-      "with one sub-folder per class also the confusion matrix and accuracy");
-  cmd->add_option("model", o->model, "model.pt from `raysense train`")
+      "Classify image crops with an A-ConvNet model from `raysense train` (class + softmax "
+      "scores) or, with --svm, the appendix-A SVM from `raysense train svm` (class + vote "
+      "shares); with one sub-folder per class also the confusion matrix and accuracy");
+  cmd->add_option("model_crops", o->args,
+                  "MODEL CROPS_DIR (model.pt from `raysense train`), or CROPS_DIR with --svm; "
+                  "CROPS_DIR/<class>/*.png (labelled) or CROPS_DIR/*.png")
       ->required()
+      ->expected(1, 2);
+  cmd->add_option("--svm", o->svm, "SVM model JSON from `raysense train svm` (OpenCV only)")
       ->check(existing_file());
-  cmd->add_option("crops", o->crops, "CROPS_DIR/<class>/*.png (labelled) or CROPS_DIR/*.png")
-      ->required()
-      ->check(existing_dir());
   cmd->add_option("-o,--output", o->output, "predictions JSON")->required();
-  cmd->callback([o] {
-#ifdef RAYSENSE_HAVE_CNN
-    check_output_file("--output", o->output);
-    const auto r = rec::cnn::run_predict_job(o->model, o->crops);
-    rec::cnn::write_predictions(o->output, o->model, r);
-    std::printf("%zu image(s)", r.predictions.size());
-    if (r.labelled) std::printf(", accuracy %.4f", r.accuracy);
-    std::printf(" -> %s\n", o->output.c_str());
-    if (r.labelled && !global_options().quiet) {  // confusion matrix, rows = truth
-      std::printf("truth \\ predicted");
-      for (const auto& c : r.class_names) std::printf(" %s", c.c_str());
-      std::printf("\n");
-      for (std::size_t t = 0; t < r.class_names.size(); ++t) {
-        std::printf("%s", r.class_names[t].c_str());
-        for (long n : r.confusion[t]) std::printf(" %ld", n);
-        std::printf("\n");
-      }
-    }
-#else
-    throw RuntimeError(
-        "this raysense was built without LibTorch (RAYSENSE_WITH_TORCH=OFF): no `predict`");
-#endif
-  });
+  cmd->callback([o] { run_predict(*o); });
 }
 
 }  // namespace

@@ -10,9 +10,9 @@
 #include "sim/core/run_meta.h"
 
 #ifdef RAYSENSE_LEARN_DISPATCH
-// `train`, `predict` and `detect --model` need LibTorch, which takes ~0.3-1 s to load: they run
-// in the sibling executable raysense-learn (same arguments), so every other command (and the
-// classical `detect`) starts without it.
+// `train`, `predict` and `detect --model` (not `train svm` / `predict --svm`) need LibTorch, which
+// takes ~0.3-1 s to load: they run in the sibling executable raysense-learn (same arguments), so
+// every other command (and the classical `detect`) starts without it.
 #include <unistd.h>
 
 #include <cerrno>
@@ -20,18 +20,21 @@
 #include <cstring>
 #include <string>
 namespace {
+bool has_flag(int argc, char** argv, int from, const std::string& flag) {
+  for (int k = from; k < argc; ++k)
+    if (argv[k] == flag || std::string(argv[k]).rfind(flag + "=", 0) == 0) return true;
+  return false;
+}
 bool is_learning_command(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {  // first word that is not a global option or its value
     const std::string a = argv[i];
     if (a == "-j" || a == "--threads")
       ++i;
     else if (a[0] != '-') {
-      if (a == "train" || a == "predict") return true;
-      if (a != "detect") return false;
-      for (int k = i + 1; k < argc; ++k)
-        if (std::string(argv[k]) == "--model" || std::string(argv[k]).rfind("--model=", 0) == 0)
-          return true;
-      return false;
+      // The appendix-A SVM (`train svm`, `predict --svm`) is OpenCV only: it stays here.
+      if (a == "train") return !(i + 1 < argc && std::string(argv[i + 1]) == "svm");
+      if (a == "predict") return !has_flag(argc, argv, i + 1, "--svm");
+      return a == "detect" && has_flag(argc, argv, i + 1, "--model");
     }
   }
   return false;

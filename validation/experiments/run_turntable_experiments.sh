@@ -9,6 +9,7 @@
 #     3.2: train 6.3 m, test 3.8 m
 #   experiment 2: leave one receiver out (train both ranges of 2 receivers, test the third)
 #   experiment 4: train aspect quadrants 1+3 (0-89, 180-269 deg), test 2+4 (both ranges)
+#   appendix A: the 150 GHz SVM, validation/experiments/run_svm_150ghz.sh (its own render; last)
 #   ch. 5 table: 3.8 m crops + their RADIO augmentation to 6.3 m (`raysense augment`, slope per
 #     object and receiver from validation/radio_check/default/range_law_fit.csv), with and
 #     without SDA, tested on the 6.3 m crops
@@ -85,3 +86,6 @@ $R predict "$OUT/e5_radio_sda.pt" "$OUT/r6.3" -o "$OUT/e5_radio_sda_pred.json"
 # control: the original 3.8 m crops for as many SGD steps as the RADIO run (twice the epochs)
 $TRAIN "$OUT/r3.8" -o "$OUT/e3_orig40.pt" --epochs 40 --patience 10 --seed 1
 $R predict "$OUT/e3_orig40.pt" "$OUT/r6.3" -o "$OUT/e3_orig40_pred.json"
+
+# appendix A: region features + RBF SVM on a 150 GHz render (output in $OUT/../svm_150ghz)
+OUT=$(dirname "$OUT")/svm_150ghz sh validation/experiments/run_svm_150ghz.sh
