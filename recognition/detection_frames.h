@@ -22,7 +22,8 @@ namespace raysense::recognition {
 struct DetectionFrame {
   std::string sequence_dir;
   int frame = 0;
-  cv::Mat image;                   // CV_32FC1, input_px × input_px, standardised
+  cv::Mat image;                   // CV_32FC1 radar (input_px², standardised), CV_32FC1/C3 LWIR
+                                   // (lwir_detection_frames.h)
   std::vector<ClassBox> boxes_px;  // input pixels; empty for unlabelled frames
 };
 

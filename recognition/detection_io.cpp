@@ -10,21 +10,24 @@
 namespace raysense::recognition {
 
 void write_detections(const std::string& path, const std::vector<FrameDetections>& frames,
-                      const core::Json& extra) {
+                      const core::Json& extra, bool metric_boxes) {
   core::Json j = extra.is_object() ? extra : core::Json::object();
   j["frames"] = core::Json::array();
   for (const auto& f : frames) {
     core::Json dets = core::Json::array();
     for (const auto& d : f.detections) {
       const RadiateBox r = pixel_box_to_radiate(d.box_px);
-      dets.push_back({{"class_name", d.class_name},
-                      {"score", d.score},
-                      {"points", d.points},
-                      {"position", {r.x, r.y, r.w, r.h}},
-                      {"rotation", r.rotation_deg},
-                      {"centre_m", {d.box_m.cx, d.box_m.cy}},
-                      {"size_m", {d.box_m.width, d.box_m.height}},
-                      {"angle_deg", d.box_m.angle_rad * 180.0 / M_PI}});
+      core::Json det{{"class_name", d.class_name},
+                     {"score", d.score},
+                     {"points", d.points},
+                     {"position", {r.x, r.y, r.w, r.h}},
+                     {"rotation", r.rotation_deg}};
+      if (metric_boxes) {
+        det["centre_m"] = {d.box_m.cx, d.box_m.cy};
+        det["size_m"] = {d.box_m.width, d.box_m.height};
+        det["angle_deg"] = d.box_m.angle_rad * 180.0 / M_PI;
+      }
+      dets.push_back(std::move(det));
     }
     j["frames"].push_back({{"frame", f.frame}, {"detections", dets}});
   }
@@ -64,6 +67,19 @@ std::vector<ScoredBox> radiate_ground_truth(const std::vector<RadiateObject>& ob
       if (o.boxes[k] && (want.empty() || want.count(frame)))
         out.push_back({frame, radiate_to_pixel_box(*o.boxes[k]), 1.0, o.class_name});
     }
+  return out;
+}
+
+std::vector<ScoredBox> coco_ground_truth(const CocoDataset& coco, const std::vector<int>& frames) {
+  const std::set<int> want(frames.begin(), frames.end());
+  std::vector<ScoredBox> out;
+  for (const auto& a : coco.annotations) {
+    const int frame = int(a.image_id);
+    if (!want.empty() && !want.count(frame)) continue;
+    const CocoCategory* c = coco.category(a.category_id);  // checked by read_coco
+    out.push_back(
+        {frame, {a.x + 0.5 * a.w, a.y + 0.5 * a.h, a.w, a.h, 0.0}, 1.0, c ? c->name : "object"});
+  }
   return out;
 }
 

@@ -92,6 +92,12 @@ LwirStackFrame read_lwir_frame(const std::string& dir, int frame) {
   return f;
 }
 
+std::vector<cv::Mat> read_lwir_stokes_channels(const std::string& dir, int frame,
+                                               const std::vector<std::string>& channels) {
+  // One EXR holds channels of one size (core::read_exr), so no size check is needed here.
+  return read_exr_channels(path_of(dir, "stokes", "", frame, "exr"), channels, {});
+}
+
 std::vector<int> list_lwir_frames(const std::string& dir) {
   return frame_numbers((fs::path(dir) / "stokes").string(), "exr");
 }

@@ -28,6 +28,11 @@ struct LwirStackFrame {
 void write_lwir_frame(const std::string& dir, int frame, const LwirStackFrame& f);
 // InputError naming the file if one is missing, unreadable, of the wrong type or size.
 LwirStackFrame read_lwir_frame(const std::string& dir, int frame);
+// Only the named channels of stokes/NNNNNN.exr ("I", "Q", "U", "P", "phi"), each CV_32F of one
+// size: what a consumer of the Stokes images alone (the learned detector) needs, so a folder
+// without the raw and polariser files still reads. InputError naming the file and channel.
+std::vector<cv::Mat> read_lwir_stokes_channels(const std::string& dir, int frame,
+                                               const std::vector<std::string>& channels);
 // Frame numbers with a stokes/NNNNNN.exr, ascending.
 std::vector<int> list_lwir_frames(const std::string& dir);
 std::string lwir_coco_path(const std::string& dir);  // <dir>/annotations/coco.json

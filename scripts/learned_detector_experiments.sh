@@ -5,7 +5,10 @@
 # numbers (the data, not the commands, is what changes). Resumable: a killed `dataset` or
 # `train detector` picks up where it stopped when rerun.
 #   scripts/learned_detector_experiments.sh [OUT_DIR] [SEQUENCES] [FRAMES_PER_SEQUENCE]
+# PART=radar or PART=lwir runs only the radar or the POL-LWIR stack experiment (default: both).
+#   PART=lwir scripts/learned_detector_experiments.sh out/learned
 set -eu
+PART=${PART:-all}
 OUT=${1:-out/learned}
 SEQ=${2:-60}
 FPS=${3:-6}
@@ -13,6 +16,7 @@ RS=${RAYSENSE:-build/raysense}
 REAL=validation/data/radiate_fog_6_0
 PY=/usr/bin/python3
 mkdir -p "$OUT"
+if [ "$PART" != lwir ]; then
 # 1. Synthetic RADIATE sequences: the shipped config with fewer, shorter sequences.
 $PY - "$OUT/radiate_syn.json" "$SEQ" "$FPS" <<'PYEOF'
 import json, sys
@@ -45,3 +49,53 @@ for f in syn_only_1-9 syn_only_6-9 real_only_6-9 finetuned_6-9 finetuned_frozen_
     $RS eval --pred "$OUT/$f.json" --gt $REAL --iou $iou
   done
 done
+fi
+
+# POL-LWIR: I vs I,Q,U vs I,P,phi stacks (recognition/README.md "POL-LWIR stacks"), SYNTHETIC.
+if [ "$PART" != radar ]; then
+LW="$OUT/lwir"
+mkdir -p "$LW"
+# 1. Day and night sequences of the shipped pol_lwir config: a training set (seed 21) and a
+#    held-out test set of other sequences (seed 22). 2 frames per sequence: frames 10 ms apart
+#    are near-duplicates, the variety is in the sequences.
+for spec in "train 60 2 21" "test 24 2 22"; do
+  set -- $spec
+  $PY - "$LW/$1.json" "$2" "$3" "$4" <<'PYEOF'
+import json, sys
+c = json.load(open("scenes/datasets/pol_lwir.json"))
+c["sequences"], c["frames_per_sequence"], c["seed"] = int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4])
+json.dump(c, open(sys.argv[1], "w"), indent=1)
+PYEOF
+  nice -n 10 $RS dataset pol_lwir "$LW/$1.json" -o "$LW/$1"
+done
+git rev-parse HEAD > "$LW/data_commit.txt"
+# 2. One model per stack: same data, seed, epochs and early stopping (validation: 20 % of the
+#    training sequences, by sequence).
+for st in I IQU IPphi; do
+  nice -n 10 $RS train detector --sensor lwir --stack $st --data "$LW/train" -o "$LW/model_$st" \
+    --epochs 30 --patience 10 --seed 1
+done
+# 3. AP on the held-out sequences, pooled over all of them, the day (sunny_*) and the night ones.
+for st in I IQU IPphi; do
+  mkdir -p "$LW/det_$st"
+  for seq in "$LW/test"/*/; do
+    n=$(basename "$seq")
+    $RS -q detect --model "$LW/model_$st" "$seq" -o "$LW/det_$st/$n.json" > /dev/null
+  done
+  for sub in all sunny night; do
+    pat='*'
+    [ "$sub" = all ] || pat="${sub}_*"
+    preds="" gts=""
+    for seq in "$LW/test"/$pat/; do
+      n=$(basename "$seq")
+      preds="$preds $LW/det_$st/$n.json"
+      gts="$gts $seq"
+    done
+    for iou in 0.5 0.3; do
+      echo "== LWIR stack $st, test sequences: $sub, IoU $iou"
+      # shellcheck disable=SC2086
+      $RS eval --pred $preds --gt $gts --iou $iou -o "$LW/eval_${st}_${sub}_$iou.json"
+    done
+  done
+done
+fi

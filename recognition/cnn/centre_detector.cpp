@@ -14,6 +14,7 @@
 #include <torch/torch.h>
 
 #include "recognition/cnn/train_checkpoint.h"
+#include "recognition/lwir_detection_frames.h"
 #include "recognition/metrics.h"
 #include "sim/core/atomic_file.h"
 #include "sim/core/error.h"
@@ -97,29 +98,31 @@ TORCH_MODULE(Net);
 constexpr const char* kModelFormat = "centre-detector-v1";
 constexpr const char* kCheckpointFormat = "centre-detector-checkpoint-v1";
 
-CentreGrid grid_of(const DetectorSpec& s, int input_px) {
+CentreGrid grid_of(const DetectorSpec& s, const cv::Mat& input) {
   CentreGrid g;
   g.classes = int(s.class_names.size());
-  g.rows = g.cols = input_px / kCentreStridePx;
+  g.rows = input.rows / kCentreStridePx;
+  g.cols = input.cols / kCentreStridePx;
   g.stride_px = kCentreStridePx;
   return g;
 }
 
 void check_frame(const DetectorSpec& s, const cv::Mat& m) {
-  if (m.depth() != CV_32F || m.channels() != s.in_channels || m.rows != m.cols ||
-      m.rows % kCentreInputMultiple != 0 || m.rows < kCentreInputMultiple)
+  if (m.depth() != CV_32F || m.channels() != s.in_channels || m.rows % kCentreInputMultiple != 0 ||
+      m.cols % kCentreInputMultiple != 0 || m.rows < kCentreInputMultiple ||
+      m.cols < kCentreInputMultiple)
     throw InputError("", "image",
                      std::to_string(m.cols) + "x" + std::to_string(m.rows) + " with " +
                          std::to_string(m.channels()) + " channel(s)",
-                     "a square float image, side a multiple of 16, " +
-                         std::to_string(s.in_channels) + " channel(s)");
+                     "a float image, sides multiples of 16, " + std::to_string(s.in_channels) +
+                         " channel(s)" + (s.stack.empty() ? "" : " (stack " + s.stack + ")"));
 }
 
 torch::Tensor to_tensor(const std::vector<const cv::Mat*>& imgs) {
-  const int n = imgs[0]->rows, c = imgs[0]->channels();
-  auto t = torch::empty({int64_t(imgs.size()), n, n, c}, torch::kFloat32);
+  const int h = imgs[0]->rows, w = imgs[0]->cols, c = imgs[0]->channels();
+  auto t = torch::empty({int64_t(imgs.size()), h, w, c}, torch::kFloat32);
   float* dst = t.data_ptr<float>();
-  const std::size_t per = std::size_t(n) * std::size_t(n) * std::size_t(c);
+  const std::size_t per = std::size_t(h) * std::size_t(w) * std::size_t(c);
   for (std::size_t i = 0; i < imgs.size(); ++i) {
     const cv::Mat m = imgs[i]->isContinuous() ? *imgs[i] : imgs[i]->clone();
     std::memcpy(dst + i * per, m.ptr<float>(), sizeof(float) * per);
@@ -189,9 +192,13 @@ core::Json fingerprint(const DetectorSpec& s, const std::vector<DetectionFrame>&
 }  // namespace
 
 core::Json DetectorSpec::to_json() const {
-  return {{"class_names", class_names}, {"in_channels", in_channels},
-          {"input_px", input_px},       {"downsample", downsample},
-          {"sensor", sensor},           {"stride_px", kCentreStridePx}};
+  core::Json j{{"class_names", class_names}, {"in_channels", in_channels},
+               {"input_px", input_px},       {"downsample", downsample},
+               {"sensor", sensor},           {"stride_px", kCentreStridePx}};
+  // Written only when used, so radar models keep their spec (and file) as before.
+  if (input_height_px > 0) j["input_height_px"] = input_height_px;
+  if (!stack.empty()) j["stack"] = stack;
+  return j;
 }
 
 DetectorSpec DetectorSpec::from_json(const core::Json& j, const std::string& file) {
@@ -202,14 +209,23 @@ DetectorSpec DetectorSpec::from_json(const core::Json& j, const std::string& fil
     s.input_px = j.at("input_px").get<int>();
     s.downsample = j.at("downsample").get<int>();
     s.sensor = j.at("sensor").get<std::string>();
+    s.input_height_px = j.value("input_height_px", 0);
+    s.stack = j.value("stack", std::string());
   } catch (const core::Json::exception&) {
     throw InputError(file, "spec", "an incomplete model description",
                      "a model saved by `raysense train detector`");
   }
+  const bool lwir_ok =
+      s.sensor != "lwir" ||
+      ((s.stack == "I" || s.stack == "IQU" || s.stack == "IPphi") &&
+       s.in_channels == lwir_stack_channels(parse_lwir_stack(s.stack, "spec/stack")));
   if (s.class_names.empty() || s.in_channels < 1 || s.input_px < kCentreInputMultiple ||
-      s.input_px % kCentreInputMultiple != 0 || s.downsample < 1)
+      s.input_px % kCentreInputMultiple != 0 || s.input_height_px < 0 ||
+      s.input_height_px % kCentreInputMultiple != 0 || s.downsample < 1 ||
+      (s.sensor != "radar" && s.sensor != "lwir") || !lwir_ok)
     throw InputError(file, "spec", core::describe_json(j),
-                     "classes, channels >= 1, input_px a multiple of 16");
+                     "classes, channels >= 1, input sides multiples of 16, sensor radar or lwir "
+                     "(lwir: stack I with 1 channel, IQU or IPphi with 3)");
   return s;
 }
 
@@ -263,8 +279,17 @@ DetectorTrainReport CentreDetector::train(
   if (train.empty()) throw InputError("", "train", "no training frames", "at least one");
   for (const auto* set : {&train, &val})
     for (const auto& f : *set) check_frame(impl_->spec, f.image);
-  const int input_px = train[0].image.rows;
-  const CentreGrid grid = grid_of(impl_->spec, input_px);
+  for (const auto& f : train)  // one batch tensor: one size
+    if (f.image.size() != train[0].image.size())
+      throw InputError(f.sequence_dir, "frame " + std::to_string(f.frame),
+                       std::to_string(f.image.cols) + "x" + std::to_string(f.image.rows),
+                       std::to_string(train[0].image.cols) + "x" +
+                           std::to_string(train[0].image.rows) + " like the first training frame");
+  const CentreGrid grid = grid_of(impl_->spec, train[0].image);
+  // Radar: the 8 symmetries of the square (the radar sits at its centre); a forward camera:
+  // only the left-right mirror, with the polarisation channels transformed alike.
+  const bool lwir = impl_->spec.sensor == "lwir";
+  const LwirStack stack = lwir ? parse_lwir_stack(impl_->spec.stack, "spec/stack") : LwirStack::kI;
   torch_seed(cfg.seed, cfg.threads);
   auto& net = impl_->net;
   // Frozen layers: no gradient, and their batch-norm statistics stay as loaded (eval mode).
@@ -304,7 +329,10 @@ DetectorTrainReport CentreDetector::train(
       std::vector<CentreMaps> targets;
       for (std::size_t i = b; i < e; ++i) {
         const int k = cfg.augment ? int(rng.uniform() * 8) % 8 : 0;
-        batch.push_back(k ? dihedral_transform(train[order[i]], k) : train[order[i]]);
+        if (lwir)
+          batch.push_back(k & 1 ? lwir_mirror_left_right(train[order[i]], stack) : train[order[i]]);
+        else
+          batch.push_back(k ? dihedral_transform(train[order[i]], k) : train[order[i]]);
         targets.push_back(render_centre_targets(batch.back().boxes_px, grid));
       }
       std::vector<const cv::Mat*> imgs;
@@ -354,7 +382,7 @@ CentreMaps CentreDetector::maps(const cv::Mat& image) const {
   torch::NoGradGuard no_grad;
   impl_->net->eval();
   const auto out = impl_->net->forward(to_tensor({&image}));
-  return to_maps(out, 0, grid_of(impl_->spec, image.rows));
+  return to_maps(out, 0, grid_of(impl_->spec, image));
 }
 
 std::vector<ClassBox> CentreDetector::detect(const cv::Mat& image, double min_score,

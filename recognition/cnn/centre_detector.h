@@ -3,7 +3,8 @@
 // class heatmaps and L1 losses on the sub-cell offset, log box size and orientation (sin 2θ,
 // cos 2θ) at object centres; outputs at stride 4. Boxes are decoded and suppressed with the
 // project's exact rotated IoU (recognition/centre_maps.h). One architecture for any input of
-// `in_channels` channels (a RADIATE Cartesian frame: 1). Pimpl: this header does not include
+// `in_channels` channels (a RADIATE Cartesian frame: 1; a POL-LWIR stack: 1 or 3,
+// recognition/lwir_detection_frames.h). Pimpl: this header does not include
 // torch, so the CLI compiles without LibTorch headers.
 //
 // Deterministic: weights depend only on the seed (torch::manual_seed before construction), the
@@ -30,9 +31,11 @@ inline constexpr int kCentreInputMultiple = 16;  // the backbone downsamples 4 t
 struct DetectorSpec {
   std::vector<std::string> class_names;
   int in_channels = 1;
-  int input_px = 288;  // square input the model was trained on (any multiple of 16 runs)
-  int downsample = 4;  // RADIATE Cartesian pixels per input pixel
+  int input_px = 288;       // width of the input the model was trained on (any multiple of 16 runs)
+  int input_height_px = 0;  // its height; 0: square (radar)
+  int downsample = 4;       // RADIATE Cartesian pixels per input pixel (LWIR: 1, superpixels)
   std::string sensor = "radar";
+  std::string stack;  // LWIR: "I", "IQU" or "IPphi" (lwir_detection_frames.h); radar: empty
   core::Json to_json() const;
   static DetectorSpec from_json(const core::Json& j, const std::string& file);
 };
@@ -47,7 +50,8 @@ struct DetectorTrainConfig {
   int patience_epochs = 12;  // early stopping: epochs without a better validation AP@0.5
   uint64_t seed = 1;
   int threads = 2;
-  bool augment = true;  // a random one of the square's 8 symmetries per frame and epoch
+  bool augment =
+      true;  // per frame and epoch: radar one of the square's 8 symmetries, LWIR a mirror
   Freeze freeze = Freeze::kNone;
   double min_score = 0.05, nms_iou = 0.2;  // decoding for the validation AP
   // As TrainConfig::checkpoint_path (aconvnet.h): per-epoch state, resumed bit-identically.
@@ -83,7 +87,9 @@ class CentreDetector {
 
   // Trains from the current weights (fresh or loaded: fine-tuning), keeps the weights of the
   // epoch with the best validation AP@0.5 (class-agnostic; the training frames when
-  // `validation` is empty). Frame images must be in_channels × input_px².
+  // `validation` is empty). Frame images: in_channels, sides multiples of 16, the training
+  // frames all of one size. Augmentation (cfg.augment): radar the 8 symmetries of the square,
+  // LWIR the left-right mirror (lwir_mirror_left_right).
   DetectorTrainReport train(const std::vector<DetectionFrame>& train,
                             const std::vector<DetectionFrame>& validation,
                             const DetectorTrainConfig& cfg,

@@ -1,6 +1,8 @@
 // The jobs behind `raysense train detector` and `raysense detect --model` (see detector_jobs.h).
 #include "recognition/cnn/detector_jobs.h"
 
+#include "recognition/lwir_detection_frames.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -51,6 +53,30 @@ void split_frames(std::vector<DetectionFrame> all, double fraction, uint64_t see
   }
 }
 
+std::string describe_model(const DetectorSpec& s) {
+  return s.sensor == "lwir" ? "an LWIR model (stack " + s.stack + ")" : "a " + s.sensor + " model";
+}
+
+// The frames of `dirs` for a model of `spec` (sensor, stack, downsample). For LWIR a stokes EXR
+// without a channel the stack needs is reported with the stack named.
+std::vector<DetectionFrame> load_frames(const DetectorSpec& spec,
+                                        const std::vector<std::string>& dirs,
+                                        const std::vector<int>& frames,
+                                        std::vector<std::string>& classes, bool labelled) {
+  if (spec.sensor != "lwir")
+    return load_radiate_detection_frames(dirs, frames, spec.downsample, classes, labelled);
+  const LwirStack stack = parse_lwir_stack(spec.stack, "spec/stack");
+  try {
+    return load_lwir_detection_frames(dirs, frames, stack, classes, labelled);
+  } catch (const InputError& e) {
+    if (e.location().rfind("channel ", 0) != 0) throw;
+    std::string need;
+    for (const auto& c : lwir_stack_exr_channels(stack)) need += (need.empty() ? "" : ", ") + c;
+    throw InputError(e.file(), e.location(), e.found(),
+                     e.expected() + " (stack " + spec.stack + " is computed from " + need + ")");
+  }
+}
+
 void write_curve_csv(const std::string& path, const DetectorTrainReport& r) {
   std::string s = "epoch,train_loss,validation_ap50,validation_ap30,images_per_second,seconds\n";
   char line[256];
@@ -92,11 +118,18 @@ TrainDetectorResult run_train_detector_job(const TrainDetectorOptions& opt,
     if (log) log(s);
   };
   if (opt.data_dirs.empty()) throw InputError("", "--data", "nothing", "one or more folders");
+  const bool lwir = opt.sensor == "lwir";
+  if (!lwir && opt.sensor != "radar")
+    throw InputError("", "--sensor", "'" + opt.sensor + "'", "radar or lwir");
+  if (!lwir && !opt.stack.empty())
+    throw InputError("", "--stack", "'" + opt.stack + "'",
+                     "no --stack with --sensor radar (a RADIATE frame has one channel)");
+  const LwirStack stack = parse_lwir_stack(opt.stack.empty() ? "I" : opt.stack);
   if (!(opt.validation_fraction >= 0 && opt.validation_fraction < 1))
     throw InputError("", "--val-fraction", core::Json(opt.validation_fraction).dump(),
                      "a fraction in [0, 1)");
-  if (opt.downsample < 1 || RadiateGeometry{}.cartesian_size_px % opt.downsample != 0 ||
-      (RadiateGeometry{}.cartesian_size_px / opt.downsample) % kCentreInputMultiple != 0)
+  if (!lwir && (opt.downsample < 1 || RadiateGeometry{}.cartesian_size_px % opt.downsample != 0 ||
+                (RadiateGeometry{}.cartesian_size_px / opt.downsample) % kCentreInputMultiple != 0))
     throw InputError("", "--downsample", std::to_string(opt.downsample),
                      "a factor that divides 1152 into a multiple of 16 px (e.g. 4: 288 px)");
   DetectorTrainConfig cfg = opt.cfg;
@@ -107,16 +140,23 @@ TrainDetectorResult run_train_detector_job(const TrainDetectorOptions& opt,
   }
   // Fine-tuning starts from a model and keeps what it is (classes, input scale).
   std::optional<CentreDetector> init;
+  DetectorSpec spec;
+  spec.sensor = opt.sensor;
+  spec.stack = lwir ? lwir_stack_name(stack) : "";
+  spec.in_channels = lwir ? lwir_stack_channels(stack) : 1;
+  spec.downsample = lwir ? 1 : opt.downsample;  // LWIR: the Stokes image itself
   std::vector<std::string> classes = opt.classes;
-  int downsample = opt.downsample;
   if (!opt.init_from.empty()) {
     init.emplace(CentreDetector::load(detector_model_path(opt.init_from)));
-    classes = init->spec().class_names;
-    downsample = init->spec().downsample;
+    const DetectorSpec& is = init->spec();
+    if (is.sensor != spec.sensor || is.stack != spec.stack)
+      throw InputError(detector_model_path(opt.init_from), "--init-from", describe_model(is),
+                       describe_model(spec) + " as --sensor/--stack ask");
+    classes = is.class_names;
+    spec.downsample = is.downsample;
     say("fine-tuning " + detector_model_path(opt.init_from));
   }
-  std::vector<DetectionFrame> all =
-      load_radiate_detection_frames(opt.data_dirs, opt.frames, downsample, classes);
+  std::vector<DetectionFrame> all = load_frames(spec, opt.data_dirs, opt.frames, classes, true);
   if (all.empty()) throw InputError(opt.data_dirs[0], "--data", "no frames", "labelled frames");
   if (classes.empty())
     throw InputError(opt.data_dirs[0], "annotations", "no labelled object", "at least one");
@@ -130,15 +170,20 @@ TrainDetectorResult run_train_detector_job(const TrainDetectorOptions& opt,
   std::string cls;
   for (const auto& c : classes) cls += (cls.empty() ? "" : ", ") + c;
   char line[320];
-  std::snprintf(line, sizeof line,
-                "%zu training / %zu validation frames at %d px (1152 / %d), classes: %s",
-                train.size(), val.size(), train[0].image.rows, downsample, cls.c_str());
+  if (lwir)
+    std::snprintf(line, sizeof line,
+                  "%zu training / %zu validation frames at %d x %d px (stack %s), classes: %s",
+                  train.size(), val.size(), train[0].image.cols, train[0].image.rows,
+                  spec.stack.c_str(), cls.c_str());
+  else
+    std::snprintf(line, sizeof line,
+                  "%zu training / %zu validation frames at %d px (1152 / %d), classes: %s",
+                  train.size(), val.size(), train[0].image.rows, spec.downsample, cls.c_str());
   say(line);
   CentreDetector::torch_seed(cfg.seed, cfg.threads);
-  DetectorSpec spec;
   spec.class_names = classes;
-  spec.input_px = train[0].image.rows;
-  spec.downsample = downsample;
+  spec.input_px = train[0].image.cols;
+  if (train[0].image.rows != train[0].image.cols) spec.input_height_px = train[0].image.rows;
   CentreDetector net = init ? std::move(*init) : CentreDetector(spec);
   TrainDetectorResult res;
   res.class_names = classes;
@@ -208,10 +253,10 @@ TrainDetectorResult run_train_detector_job(const TrainDetectorOptions& opt,
   return res;
 }
 
-std::vector<FrameDetections> run_detect_model_job(const std::string& model_dir,
-                                                  const std::string& sequence_dir,
-                                                  const std::vector<int>& frames, double min_score,
-                                                  double nms_iou, int threads) {
+DetectModelResult run_detect_model_job(const std::string& model_dir,
+                                       const std::string& sequence_dir,
+                                       const std::vector<int>& frames, double min_score,
+                                       double nms_iou, int threads) {
   const std::string path = detector_model_path(model_dir);
   if (!fs::exists(path))
     throw InputError(model_dir, "--model", "no model.pt",
@@ -219,31 +264,41 @@ std::vector<FrameDetections> run_detect_model_job(const std::string& model_dir,
   CentreDetector::torch_seed(0, threads);
   const CentreDetector net = CentreDetector::load(path);
   const DetectorSpec& spec = net.spec();
-  if (spec.sensor != "radar")
-    throw InputError(path, "spec/sensor", "'" + spec.sensor + "'", "a radar model for RADIATE");
-  if (!fs::is_directory(fs::path(sequence_dir) / "Navtech_Polar") &&
-      !fs::is_directory(fs::path(sequence_dir) / "Navtech_Cartesian"))
-    throw InputError(sequence_dir, "", "no Navtech_Polar/ or Navtech_Cartesian/",
-                     "a RADIATE sequence folder");
+  const bool lwir = spec.sensor == "lwir";
+  const bool radar_dir = fs::is_directory(fs::path(sequence_dir) / "Navtech_Polar") ||
+                         fs::is_directory(fs::path(sequence_dir) / "Navtech_Cartesian");
+  const bool lwir_dir = is_lwir_sequence_dir(sequence_dir);
+  if (lwir && !lwir_dir)
+    throw InputError(
+        sequence_dir, "", radar_dir ? "a RADIATE (radar) sequence" : "no stokes/",
+        "an LWIR stack folder (stokes/NNNNNN.exr) for " + describe_model(spec) + " (" + path + ")");
+  if (!lwir && !radar_dir)
+    throw InputError(sequence_dir, "",
+                     lwir_dir ? "an LWIR stack folder" : "no Navtech_Polar/ or Navtech_Cartesian/",
+                     "a RADIATE sequence folder for " + describe_model(spec) + " (" + path + ")");
   std::vector<std::string> classes = spec.class_names;
-  const auto inputs =
-      load_radiate_detection_frames({sequence_dir}, frames, spec.downsample, classes, false);
+  const auto inputs = load_frames(spec, {sequence_dir}, frames, classes, false);
   const RadiateGeometry g;
-  std::vector<FrameDetections> out;
+  DetectModelResult res;
+  res.spec = spec;
   for (const auto& f : inputs) {
     FrameDetections fd;
     fd.frame = f.frame;
     for (const auto& b : net.detect(f.image, min_score, nms_iou)) {
       Detection d;
-      d.box_px = input_to_cartesian_box(b.box_px, spec.downsample);
-      d.box_m = box_pixels_to_metres(d.box_px, g);
+      if (lwir) {
+        d.box_px = b.box_px;  // superpixels; no metric frame for a camera image
+      } else {
+        d.box_px = input_to_cartesian_box(b.box_px, spec.downsample);
+        d.box_m = box_pixels_to_metres(d.box_px, g);
+      }
       d.score = b.score;
       d.class_name = spec.class_names[std::size_t(b.class_index)];
       fd.detections.push_back(d);
     }
-    out.push_back(std::move(fd));
+    res.frames.push_back(std::move(fd));
   }
-  return out;
+  return res;
 }
 
 }  // namespace raysense::recognition::cnn

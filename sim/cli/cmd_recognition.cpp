@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <set>
 #include <string>
@@ -13,6 +14,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "recognition/detection_io.h"
+#include "recognition/lwir_stack_io.h"
 #include "recognition/metrics.h"
 #include "recognition/radio.h"
 #include "sensors/radar/presets.h"
@@ -94,17 +96,24 @@ void run_detect_model(const DetectOptions& o) {
 #ifdef RAYSENSE_HAVE_CNN
   const auto t0 = Clock::now();
   if (!fs::is_directory(o.input))
-    throw InputError(o.input, "", "not a folder", "a RADIATE sequence folder (with --model)");
+    throw InputError(o.input, "", "not a folder",
+                     "a RADIATE sequence or LWIR stack folder (with --model)");
   check_output_file("--output", o.output);
   const int threads = global_options().threads > 0 ? global_options().threads : 1;  // as training
-  const auto frames =
+  const auto r =
       rec::cnn::run_detect_model_job(o.model, o.input, o.frames, o.min_score, o.nms_iou, threads);
   std::size_t n = 0;
-  for (const auto& f : frames) n += f.detections.size();
-  const core::Json cj{{"model", o.model}, {"min_score", o.min_score}, {"nms_iou", o.nms_iou}};
-  write_detections(o.output, frames,
-                   {{"config", cj}, {"meta", core::make_run_meta(cj, 0, seconds_since(t0))}});
-  std::printf("%zu frame(s), %zu detection(s) -> %s\n", frames.size(), n, o.output.c_str());
+  for (const auto& f : r.frames) n += f.detections.size();
+  const core::Json cj{{"model", o.model},
+                      {"sensor", r.spec.sensor},
+                      {"stack", r.spec.stack},
+                      {"min_score", o.min_score},
+                      {"nms_iou", o.nms_iou}};
+  // LWIR boxes are image boxes (superpixels): no metric members.
+  write_detections(o.output, r.frames,
+                   {{"config", cj}, {"meta", core::make_run_meta(cj, 0, seconds_since(t0))}},
+                   r.spec.sensor == "radar");
+  std::printf("%zu frame(s), %zu detection(s) -> %s\n", r.frames.size(), n, o.output.c_str());
 #else
   (void)o;
   throw RuntimeError(
@@ -158,15 +167,17 @@ void add_detect(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "detect", "CFAR + DBSCAN + box detection on a RADIATE sequence or a PNG frame");
   cmd->add_option("input", o->input,
-                  "RADIATE sequence folder (Navtech_Polar/) or a polar/Cartesian PNG")
+                  "RADIATE sequence folder (Navtech_Polar/) or a polar/Cartesian PNG; with "
+                  "--model of an LWIR model an LWIR stack folder (stokes/)")
       ->required()
       ->check(existing_path());
   cmd->add_option("-o,--output", o->output, "detections JSON")->required();
   cmd->add_option("--frames", o->frames, "polar frame numbers (default: all)")
       ->check(integer_in(0, 100000000));
   cmd->add_option("--model", o->model,
-                  "learned detector folder from `raysense train detector` (runs on the "
-                  "sequence's Cartesian frames; the CFAR/DBSCAN flags do not apply)")
+                  "learned detector folder from `raysense train detector` (radar: the "
+                  "sequence's Cartesian frames; lwir: the model's Stokes stack; the CFAR/DBSCAN "
+                  "flags do not apply)")
       ->check(existing_dir());
   cmd->add_option("--min-score", o->min_score, "learned detector: minimum heatmap score")
       ->capture_default_str()
@@ -236,7 +247,8 @@ void add_detect(CLI::App& app) {
 
 // ---------------------------------------------------------------- eval
 struct EvalOptions {
-  std::string pred, gt, cls, csv, plot, output;
+  std::vector<std::string> pred, gt;  // pairs, pooled
+  std::string cls, csv, plot, output;
   double iou = 0.5;
 };
 
@@ -246,15 +258,47 @@ void run_eval(const EvalOptions& o) {
   if (!o.csv.empty()) check_output_file("--csv", o.csv);
   if (!o.plot.empty()) check_output_file("--plot", o.plot);
   if (!o.output.empty()) check_output_file("--output", o.output);
-  std::string gt_path = o.gt;
-  if (fs::is_directory(gt_path))
-    gt_path = (fs::path(gt_path) / "annotations" / "annotations.json").string();
-  const auto objects = rec::read_radiate_annotations(gt_path);
-  std::vector<int> frames;
-  const auto preds = rec::read_detections(o.pred, &frames);
-  const auto gts = rec::radiate_ground_truth(objects, frames);
+  if (o.pred.size() != o.gt.size())
+    throw InputError("", "--gt", std::to_string(o.gt.size()) + " value(s)",
+                     "one per --pred (" + std::to_string(o.pred.size()) + ")");
+  // Each pair: its frames get ids of their own, so several sequences pool into one AP.
+  std::vector<rec::ScoredBox> preds, gts;
   std::set<std::string> gt_classes;
-  for (const auto& ob : objects) gt_classes.insert(ob.class_name);
+  std::vector<int> frames;  // pooled frame ids
+  for (std::size_t k = 0; k < o.pred.size(); ++k) {
+    // RADIATE annotations.json, or COCO (an LWIR folder's annotations/coco.json): by file name.
+    std::string gt_path = o.gt[k];
+    if (fs::is_directory(gt_path)) {
+      const fs::path radiate = fs::path(gt_path) / "annotations" / "annotations.json";
+      gt_path = fs::exists(radiate) ? radiate.string() : rec::lwir_coco_path(gt_path);
+      if (!fs::exists(gt_path))
+        throw InputError(o.gt[k], "--gt",
+                         "no annotations/annotations.json or annotations/coco.json",
+                         "a RADIATE sequence or an LWIR stack folder with its labels");
+    }
+    const bool coco = fs::path(gt_path).filename() == "coco.json";
+    std::vector<int> pair_frames;
+    auto p = rec::read_detections(o.pred[k], &pair_frames);
+    std::vector<rec::ScoredBox> g;
+    if (coco) {
+      const rec::CocoDataset d = rec::read_coco(gt_path);
+      g = rec::coco_ground_truth(d, pair_frames);
+      for (const auto& c : d.categories) gt_classes.insert(c.name);
+    } else {
+      const auto objects = rec::read_radiate_annotations(gt_path);
+      g = rec::radiate_ground_truth(objects, pair_frames);
+      for (const auto& ob : objects) gt_classes.insert(ob.class_name);
+    }
+    std::map<int, int> id;
+    for (int f : pair_frames) id.emplace(f, int(frames.size() + id.size()));
+    for (auto& b : p) b.frame = id.at(b.frame);
+    for (auto& b : g) b.frame = id.at(b.frame);
+    for (const auto& e : id) frames.push_back(e.second);
+    preds.insert(preds.end(), p.begin(), p.end());
+    gts.insert(gts.end(), g.begin(), g.end());
+  }
+  const std::string gt_path = o.gt.size() == 1 ? o.gt[0] : "";
+  const std::string pred_path = o.pred.size() == 1 ? o.pred[0] : "";
   std::string known;
   for (const auto& c : gt_classes) known += (known.empty() ? "" : ", ") + c;
   if (!o.cls.empty()) {
@@ -262,7 +306,7 @@ void run_eval(const EvalOptions& o) {
       throw InputError(gt_path, "--class", "'" + o.cls + "'", "one of: " + known);
     for (std::size_t i = 0; i < preds.size(); ++i)
       if (preds[i].class_name != "object" && !gt_classes.count(preds[i].class_name))
-        throw InputError(o.pred, "class_name", "'" + preds[i].class_name + "'",
+        throw InputError(pred_path, "class_name", "'" + preds[i].class_name + "'",
                          "a ground-truth class (" + known + ") or \"object\"");
   }
   // Class-agnostic unless --class: the CFAR + DBSCAN detector does not classify.
@@ -297,11 +341,16 @@ void run_eval(const EvalOptions& o) {
 void add_eval(CLI::App& app) {
   auto o = std::make_shared<EvalOptions>();
   auto* cmd = app.add_subcommand(
-      "eval", "Average precision and recall of detections against RADIATE annotations");
-  cmd->add_option("--pred", o->pred, "detections JSON from `raysense detect`")
+      "eval",
+      "Average precision and recall of detections against RADIATE annotations or the COCO "
+      "boxes of an LWIR folder");
+  cmd->add_option("--pred", o->pred,
+                  "detections JSON from `raysense detect` (several: pooled, one --gt each)")
       ->required()
       ->check(existing_file());
-  cmd->add_option("--gt", o->gt, "annotations.json or a RADIATE sequence folder")
+  cmd->add_option("--gt", o->gt,
+                  "annotations.json or a RADIATE sequence folder; coco.json or an LWIR stack "
+                  "folder (annotations/coco.json); one per --pred")
       ->required()
       ->check(existing_path());
   cmd->add_option("--iou", o->iou, "IoU a hit must exceed (VOC)")
@@ -464,7 +513,8 @@ void run_train(TrainOptions& o) {
 
 // ---------------------------------------------------------------- train detector
 struct TrainDetectorCli {
-  std::string freeze = "none", sensor = "radar";
+  std::string freeze = "none";
+  bool downsample_given = false;
 #ifdef RAYSENSE_HAVE_CNN
   rec::cnn::TrainDetectorOptions job;
 #endif
@@ -473,9 +523,9 @@ struct TrainDetectorCli {
 void run_train_detector(TrainDetectorCli& o) {
 #ifdef RAYSENSE_HAVE_CNN
   auto& job = o.job;
-  if (o.sensor != "radar")
-    throw InputError("", "--sensor", "'" + o.sensor + "'",
-                     "radar (RADIATE folders; POL-LWIR stacks are not wired in yet)");
+  if (job.sensor == "lwir" && o.downsample_given)
+    throw InputError("", "--downsample", std::to_string(job.downsample),
+                     "no --downsample with --sensor lwir (the input is the Stokes image)");
   if (o.freeze == "none")
     job.cfg.freeze = rec::cnn::Freeze::kNone;
   else if (o.freeze == "backbone")
@@ -509,17 +559,24 @@ CLI::App* add_train_detector(CLI::App& train) {
   auto o = std::make_shared<TrainDetectorCli>();
   auto* cmd = train.add_subcommand(
       "detector",
-      "Train the centre-heatmap rotated-box detector on RADIATE frames (synthetic or real); "
-      "the training state is saved to OUTPUT/train.ckpt after every epoch and resumed");
-  cmd->add_option("--sensor", o->sensor, "radar (RADIATE Cartesian frames)")->capture_default_str();
+      "Train the centre-heatmap rotated-box detector on RADIATE frames or POL-LWIR stacks "
+      "(synthetic or real); the training state is saved to OUTPUT/train.ckpt after every epoch "
+      "and resumed");
   cmd->add_option("--freeze", o->freeze,
                   "with --init-from: none, backbone or all-but-heads (layers kept fixed)")
       ->capture_default_str();
 #ifdef RAYSENSE_HAVE_CNN
   auto& j = o->job;
   j.cfg.threads = 0;
+  cmd->add_option("--sensor", j.sensor,
+                  "radar (RADIATE Cartesian frames) or lwir (Stokes images of LWIR stack folders)")
+      ->capture_default_str();
+  cmd->add_option("--stack", j.stack,
+                  "lwir input channels: I, IQU or IPphi (default I; normalisation: "
+                  "recognition/lwir_detection_frames.h)");
   cmd->add_option("--data", j.data_dirs,
-                  "RADIATE sequence folder(s) or `raysense dataset radiate` folder(s)")
+                  "RADIATE sequence folder(s) or `raysense dataset radiate` folder(s); lwir: LWIR "
+                  "stack folder(s) or `raysense dataset pol_lwir` folder(s)")
       ->required()
       ->check(existing_dir());
   cmd->add_option("-o,--output", j.output_dir, "model folder (model.pt, model.json, curve.csv)")
@@ -528,9 +585,10 @@ CLI::App* add_train_detector(CLI::App& train) {
       ->check(integer_in(1, 100000000));
   cmd->add_option("--classes", j.classes, "classes to learn (default: all in the labels)");
   cmd->add_option("--downsample", j.downsample,
-                  "Cartesian pixels per input pixel (4: 1152 -> 288 px at 0.694 m/px)")
+                  "radar: Cartesian pixels per input pixel (4: 1152 -> 288 px at 0.694 m/px)")
       ->capture_default_str()
-      ->check(integer_in(1, 1152));
+      ->check(integer_in(1, 1152))
+      ->each([o](const std::string&) { o->downsample_given = true; });
   cmd->add_option("--val-fraction", j.validation_fraction,
                   "validation share (whole sequences when >= 5, seeded)")
       ->capture_default_str()
