@@ -73,7 +73,7 @@ git rev-parse HEAD > "$LW/data_commit.txt"
 #    training sequences, by sequence).
 for st in I IQU IPphi; do
   nice -n 10 $RS train detector --sensor lwir --stack $st --data "$LW/train" -o "$LW/model_$st" \
-    --epochs 30 --patience 10 --seed 1
+    --epochs 60 --patience 10 --seed 1
 done
 # 3. AP on the held-out sequences, pooled over all of them, the day (sunny_*) and the night ones.
 for st in I IQU IPphi; do

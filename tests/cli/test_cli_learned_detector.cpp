@@ -65,9 +65,8 @@ TEST_CASE("train detector --sensor lwir -> detect --model -> eval on a pol_lwir 
   TempDir t("learned_lwir");
   write_text(t / "lw.json", R"({"seed": 4, "sequences": 2, "frames_per_sequence": 1,
     "weather": {"sunny": 1, "night": 1}, "scenario": {"layouts": {"straight": 1}, "actors": [3, 5]}})");
-  RunResult r =
-      run_raysense("-q dataset pol_lwir " + sh_quote((t / "lw.json").string()) + " -o " +
-                   sh_quote((t / "data").string()));
+  RunResult r = run_raysense("-q dataset pol_lwir " + sh_quote((t / "lw.json").string()) + " -o " +
+                             sh_quote((t / "data").string()));
   INFO(r.err);
   REQUIRE(r.status == 0);
   std::vector<std::string> seqs;
@@ -109,8 +108,8 @@ TEST_CASE("train detector --sensor lwir -> detect --model -> eval on a pol_lwir 
                    sh_quote((t / "data").string()) + " -o " + sh_quote((t / "bad").string()));
   CHECK(r.status == 2);
   CHECK(contains(r.err, "--downsample"));
-  r = run_raysense("-q detect --model " + sh_quote(model) +
-                   " validation/data/radiate_fog_6_0 -o " + sh_quote((t / "x.json").string()));
+  r = run_raysense("-q detect --model " + sh_quote(model) + " validation/data/radiate_fog_6_0 -o " +
+                   sh_quote((t / "x.json").string()));
   CHECK(r.status == 2);
   CHECK(contains(r.err, "stack IQU"));
   CHECK_FALSE(fs::exists(t / "x.json"));  // nothing written

@@ -15,6 +15,7 @@
 #include "recognition/coco_io.h"
 #include "recognition/detection_io.h"
 #include "recognition/frame_files.h"
+#include "recognition/lwir_detection_frames.h"
 #include "recognition/lwir_stack_io.h"
 #include "sim/core/error.h"
 #include "sim/core/image_io.h"
@@ -87,8 +88,8 @@ TrainDetectorOptions tiny_job(const fs::path& data, const fs::path& out, const c
   o.validation_fraction = 0;  // the training frames score the epochs
   o.cfg.batch_size = 4;
   o.cfg.learning_rate = 5e-3;
-  o.cfg.max_epochs = 40;
-  o.cfg.patience_epochs = 40;
+  o.cfg.max_epochs = 30;  // AP@0.5 = 1 from epoch 21 (seed 3, 1 thread)
+  o.cfg.patience_epochs = 30;
   o.cfg.augment = true;  // the LWIR mirror must keep the labels right, or the AP suffers
   o.cfg.seed = 3;
   o.cfg.threads = 1;
