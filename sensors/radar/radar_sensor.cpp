@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "sensors/radar/process_scan.h"
+#include "sensors/radar/range_processing.h"
 #include "sim/core/error.h"
 #include "sim/core/parallel.h"
 #include "sim/core/units.h"
@@ -32,6 +33,8 @@ void TracingConfig::check() const {
     bad("motion_sectors", motion_sectors, "an integer in [1, 400]");
   if (clutter_scatterers_per_cell < 1 || clutter_scatterers_per_cell > 4096)
     bad("clutter_scatterers_per_cell", clutter_scatterers_per_cell, "an integer in [1, 4096]");
+  if (!(pair_cut_db >= -300 && pair_cut_db <= -20))
+    bad("pair_cut_db", pair_cut_db, "a level in [-300, -20] dB re the noise of a range bin");
   if (std::isfinite(el_min_deg) && std::isfinite(el_max_deg) && !(el_min_deg < el_max_deg))
     bad("el_max_deg", el_max_deg, "el_max_deg > el_min_deg");
 }
@@ -45,7 +48,8 @@ core::Json to_json(const TracingConfig& t) {
                {"diffuse_cell_m", t.diffuse_cell_m},
                {"motion_sectors", t.motion_sectors},
                {"volume_clutter", t.volume_clutter},
-               {"clutter_scatterers_per_cell", t.clutter_scatterers_per_cell}};
+               {"clutter_scatterers_per_cell", t.clutter_scatterers_per_cell},
+               {"pair_cut_db", t.pair_cut_db}};
   if (std::isfinite(t.el_min_deg)) j["el_min_deg"] = t.el_min_deg;  // NaN: the antenna's extent
   if (std::isfinite(t.el_max_deg)) j["el_max_deg"] = t.el_max_deg;
   return j;
@@ -54,7 +58,7 @@ core::Json to_json(const TracingConfig& t) {
 TracingConfig parse_tracing(const core::JsonView& v) {
   v.check_keys({"ray_step_az_deg", "ray_step_el_deg", "launch_threshold_db", "max_bounces",
                 "diffuse", "diffuse_cell_m", "motion_sectors", "el_min_deg", "el_max_deg",
-                "volume_clutter", "clutter_scatterers_per_cell"});
+                "volume_clutter", "clutter_scatterers_per_cell", "pair_cut_db"});
   TracingConfig t;
   t.ray_step_az_deg = v.number_in_or("ray_step_az_deg", 1e-4, 1.0, t.ray_step_az_deg);
   t.ray_step_el_deg = v.number_in_or("ray_step_el_deg", 1e-4, 1.0, t.ray_step_el_deg);
@@ -66,6 +70,7 @@ TracingConfig parse_tracing(const core::JsonView& v) {
   t.volume_clutter = v.boolean_or("volume_clutter", t.volume_clutter);
   t.clutter_scatterers_per_cell =
       v.int_or("clutter_scatterers_per_cell", t.clutter_scatterers_per_cell);
+  t.pair_cut_db = v.number_in_or("pair_cut_db", -300, -20, t.pair_cut_db);
   t.el_min_deg = v.number_in_or("el_min_deg", -90, 90, t.el_min_deg);
   t.el_max_deg = v.number_in_or("el_max_deg", -90, 90, t.el_max_deg);
   try {
@@ -94,14 +99,17 @@ double unwrapped_azimuth_rad(const ScanConfig& scan, int k) {
   return deg_to_rad(scan.start_az_deg + k * scan.azimuth_step_deg());
 }
 // Half-width (rad) of the azimuth-offset gate around a path's launch azimuth: beyond it the
-// step's gain is 0 (below the launch threshold) or exactly the floor (both shapes below it).
-// From the bounds step_gain applies exactly, widened by 1e-5 rad so float storage never gates
-// out a step that step_gain would keep.
-float gate_half_width(double cos_max_tx, double cos_max_rx, double arrival_minus_launch) {
-  const double tx = std::acos(std::clamp(cos_max_tx, -1.0, 1.0));
-  double w = tx;
-  if (cos_max_rx <= 1.0)  // floored: the Rx shape matters too, around the arrival azimuth
-    w = std::max(tx, std::acos(std::clamp(cos_max_rx, -1.0, 1.0)) + std::abs(arrival_minus_launch));
+// step's gain is 0 (below the launch threshold), or both shapes are below the pair cut (for
+// floored cuts: the gain is the floor to within the cut). step_gain keeps a step only if its Tx
+// offset is within acos(cos_max_tx) and either the Tx offset is within acos(cos_cut_tx) or the
+// Rx offset (at most |arrival - launch| from the Tx one) within acos(cos_cut_rx). Widened by
+// 1e-5 rad so float storage never gates out a step that step_gain would keep.
+float gate_half_width(double cos_max_tx, double cos_cut_tx, double cos_cut_rx,
+                      double arrival_minus_launch) {
+  auto offset = [](double c) { return std::acos(std::clamp(c, -1.0, 1.0)); };
+  const double w =
+      std::min(offset(cos_max_tx),
+               std::max(offset(cos_cut_tx), offset(cos_cut_rx) + std::abs(arrival_minus_launch)));
   return float(std::min(w, core::kPi) + 1e-5);
 }
 double seconds_since(Clock::time_point t0) {
@@ -273,12 +281,16 @@ RadarSensor::StepGains RadarSensor::step_gains() const {
   for (const auto& c : g.rx_az) g.gaussian_az = g.gaussian_az && c.is_gaussian();
   g.log_floor_rel = std::log(g.floor_rel);
   if (g.floored) {
-    g.cos_floor_tx = std::cos(g.tx_az.max_offset_rad(ft));
-    for (std::size_t r = 0; r < g.rx_az.size(); ++r) {
-      const double fr = g.rx_az[r].floor_linear();
-      g.floor_amp.push_back(g.peak_amp[r] * std::sqrt(ft * fr));
-      g.cos_floor_rx.push_back(std::cos(g.rx_az[r].max_offset_rad(fr)));
-    }
+    for (std::size_t r = 0; r < g.rx_az.size(); ++r)
+      g.floor_amp.push_back(g.peak_amp[r] * std::sqrt(ft * g.rx_az[r].floor_linear()));
+  }
+  g.amp_scale = std::sqrt(config_.tx_power_w) * core::db_to_amplitude(-config_.system_loss_db);
+  if (tracing_.pair_cut_db > -300.0) {
+    // Thermal noise power of one range bin after the sensor's window and FFT (a tone of
+    // amplitude a reads a^2 there: RangeProcessor's normalisation).
+    const RangeProcessor dsp(config_.waveform, config_.processing);
+    const double noise_bin_w = dsp.noise_bin_power_w(config_.noise_power_per_sample_w());
+    g.cut_amp = std::sqrt(noise_bin_w * core::db_to_power(tracing_.pair_cut_db));
   }
   return g;
 }
@@ -293,28 +305,46 @@ RadarSensor::PathAngles RadarSensor::path_angles(const StepGains& g, const Scatt
   a.cos_r = std::cos(double(p.arrival_az_rad));
   a.log_el_tx = std::log(a.el_tx);
   a.log_el_rx = std::log(a.el_rx);
+  // The pair cut relative to the path's peak two-way amplitude (an upper bound: atmospheric loss
+  // only lowers it, so the cut is conservative).
+  const double peak =
+      std::abs(p.amplitude) * g.amp_scale * g.peak_amp[p.rx_index] * std::sqrt(a.el_tx * a.el_rx);
+  const double cut_rel = g.cut_amp <= 0.0 ? 0.0
+                         : peak > 0.0     ? g.cut_amp / peak
+                                          : std::numeric_limits<double>::infinity();
+  const CutGainLinear& rx_az = g.rx_az[p.rx_index];
   if (g.floored) {
-    a.cos_max_tx = g.cos_floor_tx;
-    a.cos_max_rx = g.cos_floor_rx[p.rx_index];
+    const double ft = g.tx_az.floor_linear(), fr = rx_az.floor_linear();
+    a.cos_max_tx = -2.0;  // every step sees the path (at least at the floor)
+    // Both shapes below c f_t and c f_r: the excess sqrt(max(s_t, f_t) max(s_r, f_r)) -
+    // sqrt(f_t f_r) is below (c - 1) sqrt(f_t f_r) = cut_rel. c = 1 (no cut): exactly the floor.
+    const double c = 1.0 + cut_rel / std::sqrt(ft * fr);
+    a.cos_cut_tx = std::cos(g.tx_az.max_offset_rad(c * ft));
+    a.cos_cut_rx = std::cos(rx_az.max_offset_rad(c * fr));
     a.floor_amp = g.floor_amp[p.rx_index] * std::sqrt(a.el_tx * a.el_rx);
   } else {
     // Tx azimuth gain below floor_rel / el_tx puts the path under the launch threshold.
     a.cos_max_tx = std::cos(g.tx_az.max_offset_rad(g.floor_rel / a.el_tx));
-    a.cos_max_rx = 2.0;  // unused
+    // Both shapes below cut_rel: sqrt(s_t s_r) below it.
+    a.cos_cut_tx = cut_rel > 0.0 ? std::cos(g.tx_az.max_offset_rad(cut_rel)) : -2.0;
+    a.cos_cut_rx = cut_rel > 0.0 ? std::cos(rx_az.max_offset_rad(cut_rel)) : -2.0;
     a.floor_amp = 0.0;
   }
   return a;
+}
+
+double RadarSensor::path_floor_amp(const StepGains& g, const ScatterPath& p) {
+  if (!g.floored) return 0.0;
+  return g.floor_amp[p.rx_index] *
+         std::sqrt(g.tx_el(p.launch_el_rad) * g.rx_el[p.rx_index](p.arrival_el_rad));
 }
 
 double RadarSensor::step_gain(const StepGains& g, const ScatterPath& p, const PathAngles& a,
                               double az_k, double sin_k, double cos_k) const {
   // Cheap rejection first: the cosine of the offset by the difference formula.
   const double cos_t = a.cos_l * cos_k + a.sin_l * sin_k;
-  if (g.floored) {
-    if (cos_t < a.cos_max_tx && a.cos_r * cos_k + a.sin_r * sin_k < a.cos_max_rx) return 0.0;
-  } else if (cos_t < a.cos_max_tx) {
-    return 0.0;
-  }
+  if (cos_t < a.cos_max_tx) return 0.0;
+  if (cos_t < a.cos_cut_tx && a.cos_r * cos_k + a.sin_r * sin_k < a.cos_cut_rx) return 0.0;
   if (g.gaussian_az) {  // two Gaussian azimuth cuts: one exp for sqrt(G_t G_r)
     const double lt = g.tx_az.log_gaussian(wrap_pi(p.launch_az_rad - az_k)) + a.log_el_tx;
     if (!g.floored && lt < g.log_floor_rel) return 0.0;
@@ -400,7 +430,7 @@ std::vector<std::vector<RadarPath>> RadarSensor::scene_paths(RadarSceneView& vie
                   in_window = d >= ext.az_min_rad && d <= ext.az_max_rad;
                 }
                 if (in_window) continue;
-                const double g = path_angles(gains, p).floor_amp;
+                const double g = path_floor_amp(gains, p);
                 per_step[k].push_back(
                     {p.delay_s, p.amplitude * (path_loss(p, atten_np_per_m) * g), p.rx_index});
               }
@@ -483,12 +513,17 @@ std::vector<std::complex<double>> RadarSensor::scene_if(RadarSceneView& view,
           // surely 0): the steps' scans over their windows touch 8 bytes per rejected path
           // instead of its whole record (memory traffic bounds this loop for millions of paths).
           thread_local std::vector<std::array<float, 2>> gate;
-          gate.resize(slots);
-          unit.resize(slots);
-          angles.resize(slots);
-          weights.resize(slots * stride);
-          first_cell.resize(slots);
-          tones.resize(m);
+          // Grown, never shrunk: a resize back up would value-initialise the tail again (a
+          // memset of up to hundreds of MB per chunk for a 300 GHz frame's millions of paths).
+          auto at_least = [](auto& v, std::size_t size) {
+            if (v.size() < size) v.resize(size);
+          };
+          at_least(gate, slots);
+          at_least(unit, slots);
+          at_least(angles, slots);
+          at_least(weights, slots * stride);
+          at_least(first_cell, slots);
+          at_least(tones, std::size_t(m));
           for (std::size_t g = 0; g < merged.size(); ++g)
             for (std::size_t i = merged[g].first; i < merged[g].second; ++i) {
               const std::size_t slot = seg_offset[g] + i - merged[g].first;
@@ -496,7 +531,8 @@ std::vector<std::complex<double>> RadarSensor::scene_if(RadarSceneView& view,
               first_cell[slot] = synth.kernel_weights(p.delay_s, &weights[slot * stride]);
               angles[slot] = path_angles(gains, p);
               gate[slot] = {p.launch_az_rad,
-                            gate_half_width(angles[slot].cos_max_tx, angles[slot].cos_max_rx,
+                            gate_half_width(angles[slot].cos_max_tx, angles[slot].cos_cut_tx,
+                                            angles[slot].cos_cut_rx,
                                             wrap_pi(double(p.arrival_az_rad) - p.launch_az_rad))};
               unit[slot] = p.amplitude * (path_loss(p, atten_np_per_m) * loss_amp) *
                            synth.unit_value(p.delay_s);
@@ -595,7 +631,7 @@ std::vector<std::complex<double>> RadarSensor::scene_if(RadarSceneView& view,
               const std::size_t end = std::min(count, (c + 1) * grain);
               for (std::size_t i = own.first + c * grain; i < own.first + end; ++i) {
                 const ScatterPath& p = ts.paths[i];
-                const double g = path_angles(gains, p).floor_amp;
+                const double g = path_floor_amp(gains, p);
                 const int m0 = synth.kernel_weights(p.delay_s, w.data());
                 synth.spread(p.amplitude * (path_loss(p, atten_np_per_m) * loss_amp * g) *
                                  synth.unit_value(p.delay_s),

@@ -37,6 +37,12 @@ struct TracingConfig {
   // azimuth step (their cross-sections scaled so the expected sum is eta V, atmosphere module).
   bool volume_clutter = true;
   int clutter_scatterers_per_cell = 16;
+  // A (path, azimuth step) pair is skipped (not spread) when its antenna-weighted power is surely
+  // below this level relative to the thermal noise power of one range bin (the pair's own
+  // contribution, bounded from the cut's sidelobe envelope; a far-sidelobe floor's common term
+  // is kept for every path). -60 dB: even a thousand such pairs in one bin stay 30 dB under the
+  // noise. <= -300 dB: every pair within the launch extent is weighted.
+  double pair_cut_db = -60.0;
   void check() const;
 };
 TracingConfig parse_tracing(const core::JsonView& v);
@@ -131,8 +137,11 @@ class RadarSensor {
     // the floor gain (a common term of the scan); step_gain returns the excess over it.
     bool floored = false;
     std::vector<double> floor_amp;  // sqrt(f_t f_r) peak_amp per receiver (0: no floor)
-    double cos_floor_tx = -1;       // cos of the Tx shape's offset bound at the floor level
-    std::vector<double> cos_floor_rx;
+    // Pair cut (TracingConfig::pair_cut_db): the weighted amplitude (sqrt W at the receiver
+    // input, after the system loss) below which a pair is skipped, 0 for none; and the factor
+    // from a path's gain-free amplitude to that scale (sqrt(P_t) times the system loss).
+    double cut_amp = 0;
+    double amp_scale = 1;
   };
   StepGains step_gains() const;
   // What the gain toward a path needs that does not depend on the step.
@@ -141,12 +150,16 @@ class RadarSensor {
     double sin_l, cos_l;  // of the launch azimuth
     double sin_r, cos_r;  // of the arrival azimuth
     double log_el_tx, log_el_rx;
-    // Steps whose azimuth offset has a cosine below these see the path at zero gain (below the
-    // launch threshold), or at exactly the floor when floored: skipped without a cut.
-    double cos_max_tx, cos_max_rx;
+    // Steps whose Tx azimuth offset has a cosine below cos_max_tx see the path at zero gain
+    // (below the launch threshold; unfloored cuts). Steps whose Tx and Rx offsets both have
+    // cosines below cos_cut_tx / cos_cut_rx see it at a gain (floored: an excess over the floor)
+    // below the pair cut: skipped without evaluating a cut.
+    double cos_max_tx, cos_cut_tx, cos_cut_rx;
     double floor_amp;  // the path's two-way floor gain (amplitude), 0 when not floored
   };
   static PathAngles path_angles(const StepGains& g, const ScatterPath& p);
+  // PathAngles::floor_amp alone (the floor term of every path: no cut bounds needed).
+  static double path_floor_amp(const StepGains& g, const ScatterPath& p);
   // sqrt(G_t G_r) of the step at azimuth az_k (sine and cosine given) toward the path; 0 below
   // the launch threshold. Floored patterns: the excess sqrt(G_t G_r) - floor_amp (0 outside the
   // shapes' extents).
