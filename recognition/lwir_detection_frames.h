@@ -45,9 +45,9 @@ enum class LwirStack { kI, kIQU, kIPphi };
 
 // Scale of the polarisation channels (see above): the order of the degree of linear polarisation
 // of road scenes in the LWIR. Smooth dielectrics emit up to DoLP 0.1 at 60° incidence (n = 1.5:
-// 0.096, docs/physics_reference.md); over a synthetic `dataset pol_lwir` frame (sunny, straight
-// road) the median DoLP is 0.007 and the 95th / 99th percentiles 0.031 / 0.047, so 0.02 puts
-// the polarised pixels at unit order.
+// 0.096, docs/physics_reference.md; rough surfaces less). Over the 48 frames of a synthetic
+// `dataset pol_lwir` test set the per-frame 95th percentile of DoLP has median 0.022 (sunny) and
+// 0.049 (night), the pixel median 0.006 / 0.013, so 0.02 puts the polarised pixels at unit order.
 inline constexpr double kLwirDolpScale = 0.02;
 
 // "I", "IQU" or "IPphi" (InputError at `flag` otherwise).

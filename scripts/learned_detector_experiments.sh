@@ -99,3 +99,7 @@ for st in I IQU IPphi; do
   done
 done
 fi
+if [ "$PART" != radar ]; then
+# 4. How much of the stacks' differences is test-set sampling: paired bootstrap, 500 resamples.
+$PY scripts/lwir_stack_bootstrap.py "$RS" "$OUT/lwir" 500
+fi
