@@ -101,15 +101,11 @@ double unwrapped_azimuth_rad(const ScanConfig& scan, int k) {
 // Half-width (rad) of the azimuth-offset gate around a path's launch azimuth: beyond it the
 // step's gain is 0 (below the launch threshold), or both shapes are below the pair cut (for
 // floored cuts: the gain is the floor to within the cut). step_gain keeps a step only if its Tx
-// offset is within acos(cos_max_tx) and either the Tx offset is within acos(cos_cut_tx) or the
-// Rx offset (at most |arrival - launch| from the Tx one) within acos(cos_cut_rx). Widened by
-// 1e-5 rad so float storage never gates out a step that step_gain would keep.
-float gate_half_width(double cos_max_tx, double cos_cut_tx, double cos_cut_rx,
-                      double arrival_minus_launch) {
-  auto offset = [](double c) { return std::acos(std::clamp(c, -1.0, 1.0)); };
-  const double w =
-      std::min(offset(cos_max_tx),
-               std::max(offset(cos_cut_tx), offset(cos_cut_rx) + std::abs(arrival_minus_launch)));
+// offset is within max_tx and either the Tx offset is within cut_tx or the Rx offset (at most
+// |arrival - launch| from the Tx one) within cut_rx (pi: no bound). Widened by 1e-5 rad so float
+// storage never gates out a step that step_gain would keep.
+float gate_half_width(double max_tx, double cut_tx, double cut_rx, double arrival_minus_launch) {
+  const double w = std::min(max_tx, std::max(cut_tx, cut_rx + std::abs(arrival_minus_launch)));
   return float(std::min(w, core::kPi) + 1e-5);
 }
 double seconds_since(Clock::time_point t0) {
@@ -295,7 +291,8 @@ RadarSensor::StepGains RadarSensor::step_gains() const {
   return g;
 }
 
-RadarSensor::PathAngles RadarSensor::path_angles(const StepGains& g, const ScatterPath& p) {
+RadarSensor::PathAngles RadarSensor::path_angles(const StepGains& g, const ScatterPath& p,
+                                                 float* gate_rad) {
   PathAngles a;
   a.el_tx = g.tx_el(p.launch_el_rad);
   a.el_rx = g.rx_el[p.rx_index](p.arrival_el_rad);
@@ -303,8 +300,8 @@ RadarSensor::PathAngles RadarSensor::path_angles(const StepGains& g, const Scatt
   a.cos_l = std::cos(double(p.launch_az_rad));
   a.sin_r = std::sin(double(p.arrival_az_rad));
   a.cos_r = std::cos(double(p.arrival_az_rad));
-  a.log_el_tx = std::log(a.el_tx);
-  a.log_el_rx = std::log(a.el_rx);
+  a.log_el_tx = g.gaussian_az ? std::log(a.el_tx) : 0.0;  // read only by Gaussian azimuth cuts
+  a.log_el_rx = g.gaussian_az ? std::log(a.el_rx) : 0.0;
   // The pair cut relative to the path's peak two-way amplitude (an upper bound: atmospheric loss
   // only lowers it, so the cut is conservative).
   const double peak =
@@ -313,23 +310,34 @@ RadarSensor::PathAngles RadarSensor::path_angles(const StepGains& g, const Scatt
                          : peak > 0.0     ? g.cut_amp / peak
                                           : std::numeric_limits<double>::infinity();
   const CutGainLinear& rx_az = g.rx_az[p.rx_index];
+  // Offset bounds (rad; pi: none) and their cosines, which step_gain compares.
+  double max_tx = core::kPi, cut_tx = core::kPi, cut_rx = core::kPi;
   if (g.floored) {
     const double ft = g.tx_az.floor_linear(), fr = rx_az.floor_linear();
-    a.cos_max_tx = -2.0;  // every step sees the path (at least at the floor)
     // Both shapes below c f_t and c f_r: the excess sqrt(max(s_t, f_t) max(s_r, f_r)) -
     // sqrt(f_t f_r) is below (c - 1) sqrt(f_t f_r) = cut_rel. c = 1 (no cut): exactly the floor.
+    // No launch bound: every step sees the path (at least at the floor).
     const double c = 1.0 + cut_rel / std::sqrt(ft * fr);
-    a.cos_cut_tx = std::cos(g.tx_az.max_offset_rad(c * ft));
-    a.cos_cut_rx = std::cos(rx_az.max_offset_rad(c * fr));
+    cut_tx = g.tx_az.max_offset_rad(c * ft);
+    cut_rx = rx_az.max_offset_rad(c * fr);
     a.floor_amp = g.floor_amp[p.rx_index] * std::sqrt(a.el_tx * a.el_rx);
   } else {
     // Tx azimuth gain below floor_rel / el_tx puts the path under the launch threshold.
-    a.cos_max_tx = std::cos(g.tx_az.max_offset_rad(g.floor_rel / a.el_tx));
+    max_tx = g.tx_az.max_offset_rad(g.floor_rel / a.el_tx);
     // Both shapes below cut_rel: sqrt(s_t s_r) below it.
-    a.cos_cut_tx = cut_rel > 0.0 ? std::cos(g.tx_az.max_offset_rad(cut_rel)) : -2.0;
-    a.cos_cut_rx = cut_rel > 0.0 ? std::cos(rx_az.max_offset_rad(cut_rel)) : -2.0;
+    if (cut_rel > 0.0) {
+      cut_tx = g.tx_az.max_offset_rad(cut_rel);
+      cut_rx = rx_az.max_offset_rad(cut_rel);
+    }
     a.floor_amp = 0.0;
   }
+  auto cos_of = [](double off) { return off >= core::kPi ? -2.0 : std::cos(off); };
+  a.cos_max_tx = g.floored ? -2.0 : std::cos(max_tx);
+  a.cos_cut_tx = cos_of(cut_tx);
+  a.cos_cut_rx = cos_of(cut_rx);
+  if (gate_rad)
+    *gate_rad = gate_half_width(max_tx, cut_tx, cut_rx,
+                                wrap_pi(double(p.arrival_az_rad) - p.launch_az_rad));
   return a;
 }
 
@@ -529,11 +537,8 @@ std::vector<std::complex<double>> RadarSensor::scene_if(RadarSceneView& view,
               const std::size_t slot = seg_offset[g] + i - merged[g].first;
               const ScatterPath& p = ts.paths[i];
               first_cell[slot] = synth.kernel_weights(p.delay_s, &weights[slot * stride]);
-              angles[slot] = path_angles(gains, p);
-              gate[slot] = {p.launch_az_rad,
-                            gate_half_width(angles[slot].cos_max_tx, angles[slot].cos_cut_tx,
-                                            angles[slot].cos_cut_rx,
-                                            wrap_pi(double(p.arrival_az_rad) - p.launch_az_rad))};
+              gate[slot][0] = p.launch_az_rad;
+              angles[slot] = path_angles(gains, p, &gate[slot][1]);
               unit[slot] = p.amplitude * (path_loss(p, atten_np_per_m) * loss_amp) *
                            synth.unit_value(p.delay_s);
             }

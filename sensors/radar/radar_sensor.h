@@ -157,7 +157,9 @@ class RadarSensor {
     double cos_max_tx, cos_cut_tx, cos_cut_rx;
     double floor_amp;  // the path's two-way floor gain (amplitude), 0 when not floored
   };
-  static PathAngles path_angles(const StepGains& g, const ScatterPath& p);
+  // `gate_rad`: also the half-width of the azimuth-offset gate beyond which step_gain is 0.
+  static PathAngles path_angles(const StepGains& g, const ScatterPath& p,
+                                float* gate_rad = nullptr);
   // PathAngles::floor_amp alone (the floor term of every path: no cut bounds needed).
   static double path_floor_amp(const StepGains& g, const ScatterPath& p);
   // sqrt(G_t G_r) of the step at azimuth az_k (sine and cosine given) toward the path; 0 below
