@@ -20,6 +20,15 @@ using core::Json;
 constexpr double kLane_m = 3.5;
 constexpr double kLeftLane_y = kLane_m / 2, kRightLane_y = -kLane_m / 2;
 constexpr double kKerb_y = kLane_m, kPavementWidth_m = 2.5;
+// On-street parking bays (UK: 2.0-2.4 m wide; the builtin van is 2.06 m wide): a side with
+// parked cars has this lane between its traffic lane and its kerb, the cars centred in it.
+constexpr double kParkingLane_m = 2.4;
+
+// Kerb faces (|y|) of the two sides of an urban street: further out on a side with parking.
+struct Kerbs {
+  double left_y_m = kKerb_y, right_y_m = kKerb_y;
+  double of(int side) const { return side > 0 ? left_y_m : right_y_m; }
+};
 
 std::vector<std::pair<std::string, double>> parse_weights(const core::JsonView& v,
                                                           const std::vector<std::string>& names,
@@ -86,36 +95,37 @@ struct Builder : ObjectList {
 
 // Kerbs, pavements, their furniture, a sign and buildings along both sides of a road running
 // along x over [x0, x1]; `gap` keeps a cross road or roundabout at x = gap_x clear. Close-boarded
-// gates close the alleys between buildings.
+// gates close the alleys between buildings. The number of draws does not depend on `kerbs`.
 void street_sides(Builder& b, core::CounterRng& rng, double x0, double x1, double gap_x,
-                  double gap_half_m) {
+                  double gap_half_m, const Kerbs& kerbs) {
   auto in_gap = [&](double x) { return std::abs(x - gap_x) < gap_half_m; };
   // A pedestrian crossing on every street, clear of the junction or roundabout.
   double crossing_x = lerp(x0 + 50, x1 - 30, rng.uniform());
   if (std::abs(crossing_x - gap_x) < gap_half_m + 14) crossing_x = gap_x + gap_half_m + 20;
   for (int side = -1; side <= 1; side += 2) {
-    const double ky = side * (kKerb_y + 0.075);
+    const double kerb_y = kerbs.of(side);
+    const double ky = side * (kerb_y + 0.075);
     for (double x = x0; x < x1; x += 10.0)
       if (!in_gap(x + 5)) b.add("kerb", "kerb", "", x + 5, ky, 0, 0, {{"length_m", 10.0}});
     for (double x = x0; x < x1; x += 20.0)
       if (!in_gap(x + 10))
-        b.box("pavement", "concrete", x + 10, side * (kKerb_y + 0.15 + kPavementWidth_m / 2), 0,
+        b.box("pavement", "concrete", x + 10, side * (kerb_y + 0.15 + kPavementWidth_m / 2), 0,
               20.0, kPavementWidth_m, 0.12);
-    pavement_furniture(b, rng, side, kKerb_y + 0.15, x0, x1, crossing_x, gap_x, gap_half_m);
+    pavement_furniture(b, rng, side, kerb_y + 0.15, x0, x1, crossing_x, gap_x, gap_half_m);
     if (!in_gap(x0 + 30))
-      b.add("sign", "traffic_sign", "", x0 + 30 + 20 * rng.uniform(), side * (kKerb_y + 0.5), 0.12,
+      b.add("sign", "traffic_sign", "", x0 + 30 + 20 * rng.uniform(), side * (kerb_y + 0.5), 0.12,
             side > 0 ? 180 : 0, {{"shape", rng.uniform() < 0.5 ? "circle" : "triangle"}});
     double x = x0 + 4 * rng.uniform();
     while (x < x1) {
       const double width = lerp(10, 22, rng.uniform()), depth = lerp(8, 14, rng.uniform());
       const double gap = lerp(1, 6, rng.uniform());
       if (!in_gap(x + width / 2) && !in_gap(x) && !in_gap(x + width)) {
-        const double y = side * (kKerb_y + 0.15 + kPavementWidth_m + 0.5 + depth / 2);
+        const double y = side * (kerb_y + 0.15 + kPavementWidth_m + 0.5 + depth / 2);
         b.add("building", "building", "", x + width / 2, y, 0, side > 0 ? -90 : 90,
               building_params(rng, width, depth));
         if (gap < 4 && !in_gap(x + width + gap))
           b.add("alley_fence", "fence", "", x + width + gap / 2,
-                side * (kKerb_y + 0.15 + kPavementWidth_m + 0.8), 0, 0,
+                side * (kerb_y + 0.15 + kPavementWidth_m + 0.8), 0, 0,
                 {{"length_m", gap - 0.2},
                  {"height_m", 1.8},
                  {"post_spacing_m", 1.2},
@@ -249,6 +259,7 @@ StreetSample sample_street_scene(const StreetScenarioConfig& c, uint64_t seed, u
   const double x0 = -40, x1 = 40 + ego_speed * duration_s + 80;
   double gap_x = 1e9, gap_half = 0;
   const double ego_y = park ? 0.0 : kLeftLane_y;
+  Kerbs kerbs;  // urban streets: moved out on the sides with a parking lane
 
   b.ground(open ? "ground_medium" : "asphalt", 2 * (x1 - x0) + 100);
   if (open) {
@@ -288,18 +299,32 @@ StreetSample sample_street_scene(const StreetScenarioConfig& c, uint64_t seed, u
       gap_x = lerp(20, 40, rng.uniform()) + 0.5 * ego_speed * duration_s;
       gap_half = s.layout == "junction" ? 8.0 : 16.0;
     }
-    street_sides(b, frng, x0, x1, gap_x, gap_half);
-    const double park_y = kKerb_y - 1.0;  // car centre lines 1 m from the kerb face
-    if (s.layout == "parked_rows") {
+    // Parked cars: both sides on parked_rows, else the left side with probability 1/2 from the
+    // furniture draw after the street's sides (as always). The kerbs must be laid out for it
+    // first: read that draw ahead on a copy of the stream (street_sides' draw count does not
+    // depend on the kerbs), so no draw of any stream changes.
+    const bool rows = s.layout == "parked_rows";
+    bool park_left = rows;
+    if (!rows) {
+      core::CounterRng ahead = frng;
+      Builder scratch;
+      street_sides(scratch, ahead, x0, x1, gap_x, gap_half, kerbs);
+      park_left = ahead.uniform() < 0.5;
+    }
+    if (park_left) kerbs.left_y_m += kParkingLane_m;
+    if (rows) kerbs.right_y_m += kParkingLane_m;
+    street_sides(b, frng, x0, x1, gap_x, gap_half, kerbs);
+    const double park_y = kKerb_y + kParkingLane_m / 2;  // centre line of a parking lane
+    if (rows) {
       parked_row(b, frng, 1, park_y, x0, x1, gap_x, gap_half);
       parked_row(b, frng, -1, park_y, x0, x1, gap_x, gap_half);
-    } else if (frng.uniform() < 0.5) {
+    } else if (frng.uniform() < 0.5) {  // == park_left
       parked_row(b, frng, 1, park_y, x0, x1, gap_x, gap_half);
     }
     if (s.layout == "junction") {
       // Cross road: kerbs and buildings along y on both sides of x = gap_x.
       for (int side = -1; side <= 1; side += 2)
-        for (double y = kKerb_y + 3; y < 60; y += 10) {
+        for (double y = kerbs.of(side) + 3; y < 60; y += 10) {
           b.add("kerb", "kerb", "", gap_x - kLane_m - 0.075, side * (y + 5), 0, 90,
                 {{"length_m", 10.0}});
           b.add("kerb", "kerb", "", gap_x + kLane_m + 0.075, side * (y + 5), 0, 90,
@@ -350,11 +375,14 @@ StreetSample sample_street_scene(const StreetScenarioConfig& c, uint64_t seed, u
       if (same) speed = std::max(speed, ego_speed + 0.5);
     } else {  // pedestrians: walk along a pavement, or cross the road
       x = lerp(5, 60, rng.uniform());
+      // On the pavement of the side drawn (the kerbs of open roads are the lane edges).
       if (u < 0.25 && !park) {
-        y = (rng.uniform() < 0.5 ? 1 : -1) * (kKerb_y + 1.0);
+        const int side = rng.uniform() < 0.5 ? 1 : -1;
+        y = side * (kerbs.of(side) + 1.0);
         yaw = y > 0 ? -90 : 90;
       } else {
-        y = (rng.uniform() < 0.5 ? 1 : -1) * (park ? 3.0 : kKerb_y + 0.15 + kPavementWidth_m / 2);
+        const int side = rng.uniform() < 0.5 ? 1 : -1;
+        y = side * (park ? 3.0 : kerbs.of(side) + 0.15 + kPavementWidth_m / 2);
         yaw = rng.uniform() < 0.5 ? 0 : 180;
       }
     }

@@ -2,7 +2,8 @@
 // (straight road, junction, roundabout, parked-car rows, car park, open road with verges) with
 // buildings, kerbs, pavements, fences, poles, signs and vegetation from the builtins; road actors
 // of the 8 RADIATE classes on lanes, pavements and crossings with realistic speeds and headings;
-// an ego vehicle driving its lane; the weather of the sequence. Returns scene-file JSON
+// an ego vehicle driving its lane; the weather of the sequence. Parked cars stand in a 2.4 m
+// parking lane between the traffic lane and the kerb (the kerb moves out on a side with one). Returns scene-file JSON
 // (scenes::parse_scene reads it); the caller adds the sensors (mounted in the ego frame).
 #pragma once
 

@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 
+#include "scenes/ground_truth.h"
 #include "scenes/object_classes.h"
 #include "scenes/scenario_lab.h"
 #include "scenes/scenario_street.h"
@@ -176,4 +177,64 @@ TEST_CASE(
   };
   CHECK(furniture(5) == furniture(5));
   CHECK(furniture(5) != furniture(6));
+}
+
+TEST_CASE("street scenarios: parked cars stand between the traffic lanes and the kerb",
+          "[scenario]") {
+  // Footprints from the built meshes (scenes::oriented_box), not from the sampler's numbers. The
+  // ego drives the centre of its lane; UK lanes are 3.5 m, the oncoming lane beside it. Every
+  // parked car must keep out of both lanes (its footprint's y range may touch, not cross, a lane
+  // edge: 1 mm) and stay on the road side of its kerb's face.
+  const double lane_m = 3.5, tol_m = 1e-3;
+  std::size_t street_parked = 0;
+  for (const std::string layout : {"straight", "junction", "roundabout", "parked_rows"})
+    for (uint64_t seed : {1, 7, 2026})
+      for (uint64_t seq = 0; seq < 12; ++seq) {
+        INFO(layout << " seed " << seed << " sequence " << seq);
+        const auto smp = scenes::sample_street_scene(only_layout(layout), seed, seq, "sunny", 2.0);
+        // Only the parked cars and the kerbs: parsing every building would cost seconds.
+        Json doc = smp.scene;
+        doc["objects"] = Json::array();
+        for (const auto& o : smp.scene["objects"]) {
+          const std::string name = o["name"];
+          if (name.rfind("parked_", 0) == 0 || name.rfind("kerb_", 0) == 0)
+            doc["objects"].push_back(o);
+        }
+        const scenes::Scene s = scenes::parse_scene(doc, "scenario.json");
+        const double ego_y = s.ego_pose_at(0).position_m.y();
+        double kerb_face[2] = {1e9, 1e9};  // |y| of the inner kerb face, right (0) and left (1)
+        struct Span {
+          double lo, hi;
+        };
+        std::vector<Span> cars;
+        for (const auto& o : s.objects) {
+          double lo = 1e9, hi = -1e9;
+          for (const auto& c : scenes::to_bev(scenes::oriented_box(*o.mesh, o.pose)).corners())
+            lo = std::min(lo, c.y()), hi = std::max(hi, c.y());
+          if (o.name.rfind("kerb_", 0) == 0) {
+            // Kerbs along the street (not the junction's cross road, which runs along y).
+            if (hi - lo > 1.0) continue;
+            double& face = kerb_face[lo > 0 ? 1 : 0];
+            face = std::min(face, lo > 0 ? lo : -hi);
+          } else {
+            cars.push_back({lo, hi});
+          }
+        }
+        for (const Span& c : cars) {
+          INFO("parked car across y = [" << c.lo << ", " << c.hi << "], ego lane centre " << ego_y);
+          // Clear of the ego lane and of the oncoming lane to its right.
+          for (double lane_centre : {ego_y, ego_y - lane_m}) {
+            const bool overlaps =
+                c.hi > lane_centre - lane_m / 2 + tol_m && c.lo < lane_centre + lane_m / 2 - tol_m;
+            CHECK_FALSE(overlaps);
+          }
+          ++street_parked;
+          if (c.lo > 0)
+            CHECK(c.hi <= kerb_face[1] + tol_m);
+          else
+            CHECK(-c.lo <= kerb_face[0] + tol_m);
+        }
+      }
+  // The rows are there: parked_rows alone has about 20 per side in each of its 36 scenes.
+  CHECK(street_parked > 1000);
 }
