@@ -6,6 +6,7 @@
 #include "sim/core/error.h"
 #include "sim/core/json_io.h"
 #include "sim/core/run_meta.h"
+#include "sim/pipeline/dataset_run.h"
 #include "sim/pipeline/output_folder.h"
 #include "validation/radio_check.h"
 
@@ -30,7 +31,8 @@ std::vector<fs::path> earlier_report(const std::string& dir) {
   return v;
 }
 
-// renders/ of another config or tool version cannot be resumed: with --overwrite it goes.
+// renders/ of another config or dataset format cannot be resumed: with --overwrite it goes.
+// Renders of another build of the same config are kept (run_dataset resumes them).
 void drop_foreign_renders(const std::string& dir, const core::Json& turntable) {
   const fs::path renders = fs::path(dir) / kRenders, meta = renders / "meta.json";
   std::error_code ec;
@@ -39,7 +41,7 @@ void drop_foreign_renders(const std::string& dir, const core::Json& turntable) {
   if (fs::exists(meta, ec)) {
     const core::Json m = core::Json::parse(core::read_file(meta.string()), nullptr, false);
     same = m.is_object() && m.value("config", core::Json()) == turntable &&
-           m.value("version", std::string()) == core::tool_version();
+           m.value("format", core::Json()) == pipeline::kDatasetFormat;
   }
   if (!same) fs::remove_all(renders, ec);
   if (ec) throw RuntimeError("cannot remove " + renders.string() + ": " + ec.message());

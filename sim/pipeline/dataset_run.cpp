@@ -5,10 +5,12 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <set>
 
 #include "sim/core/atomic_file.h"
 #include "sim/core/error.h"
@@ -22,6 +24,16 @@ namespace raysense::pipeline {
 namespace fs = std::filesystem;
 using core::Json;
 
+// Provenance fields of a meta.json: which builds wrote the folder. They do not decide its bytes.
+const char* const kProvenanceKeys[] = {"version", "tool_version", kOtherVersions};
+
+Json output_identity(const Json& meta) {
+  Json id = meta;
+  if (id.is_object())
+    for (const char* key : kProvenanceKeys) id.erase(key);
+  return id;
+}
+
 namespace {
 
 const char* kJournal = ".journal.jsonl";
@@ -30,12 +42,36 @@ const char* kMeta = "meta.json";
 
 std::string dq(const std::string& s) { return "\"" + s + "\""; }
 
+std::string written_by(const Json& meta) {
+  for (const char* key : {"version", "tool_version"})
+    if (meta.is_object() && meta.contains(key) && meta[key].is_string())
+      return meta[key].get<std::string>();
+  return {};
+}
+
+// `into` with the versions that wrote `from` (its own and its other_versions) added to its
+// sorted other_versions list, except the one it records as its own version.
+void add_versions(Json& into, const Json& from) {
+  std::set<std::string> v;
+  auto take = [&v](const Json& meta) {
+    const Json list = meta.value(kOtherVersions, Json::array());
+    for (const auto& x : list)
+      if (x.is_string()) v.insert(x.get<std::string>());
+  };
+  take(into);
+  take(from);
+  if (!written_by(from).empty()) v.insert(written_by(from));
+  v.erase(written_by(into));
+  if (v.empty())
+    into.erase(kOtherVersions);
+  else
+    into[kOtherVersions] = Json(std::vector<std::string>(v.begin(), v.end()));
+}
+
 Json dataset_meta(const DatasetKind& kind, const ShardSpec& shard) {
-  Json m{{"tool", "raysense"},
-         {"version", core::tool_version()},
-         {"kind", kind.name()},
-         {"frames", kind.frame_count()},
-         {"config", kind.resolved_config()}};
+  Json m{{"tool", "raysense"},           {"version", core::tool_version()},
+         {"format", kDatasetFormat},     {"kind", kind.name()},
+         {"frames", kind.frame_count()}, {"config", kind.resolved_config()}};
   if (shard.count > 1) m["shard"] = {{"index", shard.index}, {"count", shard.count}};
   return m;
 }
@@ -57,16 +93,27 @@ void prepare_output(const std::string& out_dir, const std::string& flag, const J
       } catch (const InputError&) {
         old = Json();
       }
-      if (old != meta) {
+      if (output_identity(old) != output_identity(meta)) {
         std::string what = "a folder holding another dataset";
         if (old.is_object() && old.contains("kind") && old["kind"] != meta["kind"])
           what += " (kind " + old["kind"].dump() + ")";
         else if (old.is_object() && old.value("shard", Json()) != meta.value("shard", Json()))
           what += " (another shard)";
         else
-          what += " (its meta.json records another config, seed or version)";
+          what += " (its meta.json records another config, seed or format)";
         throw InputError("", flag, dq(out_dir) + ": " + what,
                          "an empty folder or one holding this same dataset (to resume it)");
+      }
+      // Same dataset from another build: keep its frames (config, seed, shard and format say
+      // what the bytes are), record this build too, and say so.
+      Json updated = old;
+      add_versions(updated, meta);
+      if (updated != old) {
+        std::fprintf(stderr,
+                     "raysense: warning: %s was started by raysense %s; resuming it with %s "
+                     "(same config, seed, shard and format); meta.json lists both\n",
+                     out_dir.c_str(), written_by(old).c_str(), written_by(meta).c_str());
+        core::write_json_file((out / kMeta).string(), updated);
       }
       return;
     }
@@ -300,7 +347,7 @@ ShardSet read_shard_set(const std::vector<std::string>& shard_dirs, const std::s
     if (set.common.is_null()) {
       set.common = meta;
       set.count = n;
-    } else if (meta != set.common || n != set.count) {
+    } else if (output_identity(meta) != output_identity(set.common) || n != set.count) {
       throw InputError(meta_path, "", "a shard of another " + what + " (config, seed or count)",
                        "shards of one " + what + ", all from the same config");
     }
@@ -310,6 +357,15 @@ ShardSet read_shard_set(const std::vector<std::string>& shard_dirs, const std::s
           dq(d) + " is shard " + std::to_string(idx) + " again (also " + dq(set.dirs[idx]) + ")",
           "each shard once");
     set.dirs[idx] = d;
+    // Shards rendered by other builds (a rerun after a rebuild) merge; the merged meta.json
+    // lists every version.
+    const Json before = set.common;
+    add_versions(set.common, meta);
+    if (set.common != before)
+      std::fprintf(stderr,
+                   "raysense: warning: %s was written by raysense %s, the first shard by %s; "
+                   "the merged meta.json lists both\n",
+                   meta_path.c_str(), written_by(meta).c_str(), written_by(set.common).c_str());
   }
   std::string missing;
   for (int i = 0; i < set.count; ++i)

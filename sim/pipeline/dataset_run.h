@@ -1,7 +1,8 @@
 // `raysense dataset`: renders a dataset kind into a folder, resumably and in shards, and merges
 // shards. Layout of an output folder:
-//   meta.json        kind, resolved config, seed, frame count, shard (shard folders only), tool
-//                    version; deterministic (no wall time) so reruns and merges compare by bytes
+//   meta.json        kind, format, resolved config, seed, frame count, shard (shard folders
+//                    only), tool version (+ other_versions: later builds that resumed it);
+//                    deterministic (no wall time). Resume and merge compare output_identity.
 //   .journal.jsonl   append-only log of finished frames (files + FNV-1a 64 checksums + record),
 //                    a line appended only after every file of the frame was renamed into place
 //   manifest.json    written when every frame (of the shard) is done: the journal sorted by frame
@@ -19,6 +20,17 @@
 #include "sim/pipeline/dataset_kind.h"
 
 namespace raysense::pipeline {
+
+// Layout of a dataset folder and its records (meta.json "format"): bump when a kind's files,
+// journal or manifest change so that a folder of the old layout is not resumed.
+constexpr int kDatasetFormat = 1;
+// meta.json key listing the other raysense versions that wrote part of a folder (resumed it, or
+// rendered a merged shard), sorted; absent when one build wrote it all.
+constexpr const char* kOtherVersions = "other_versions";
+// A meta.json (dataset or sweep) without its provenance fields (version, tool_version,
+// other_versions): what decides the folder's bytes. Resume and shard merges compare this, so a
+// rebuild at a new commit resumes a dataset it did not start.
+core::Json output_identity(const core::Json& meta);
 
 struct ShardSpec {
   int index = 0, count = 1;  // frames with frame % count == index
@@ -53,9 +65,11 @@ DatasetRunResult run_dataset(const DatasetRunOptions& options);
 DatasetRunResult run_dataset(const DatasetKind& kind, const DatasetRunOptions& options);
 // Joins finished shard folders of one dataset into out_dir: the same bytes a single run writes.
 // The shard folders of one sharded run (a dataset or a sweep), read and checked the same way:
-// each holds a meta.json with "shard": {"index", "count"} and otherwise the same meta as the
-// others; every shard exactly once, none missing. `what` names the run in messages ("dataset",
-// "sweep"). InputError at SHARD_DIR or at the meta.json otherwise.
+// each holds a meta.json with "shard": {"index", "count"} and otherwise the same
+// output_identity as the others; every shard exactly once, none missing. `common` is the first
+// shard's meta with the other shards' versions in other_versions (a warning when there are any).
+// `what` names the run in messages ("dataset", "sweep"). InputError at SHARD_DIR or at the
+// meta.json otherwise.
 struct ShardSet {
   core::Json common;  // the shards' meta.json without "shard"
   int count = 0;

@@ -85,9 +85,10 @@ Json sweep_meta(const SweepConfig& c, const std::vector<SweepPoint>& points,
   Json axes = Json::array(), pts = Json::array();
   for (const SweepAxis& a : c.axes) axes.push_back({{"pointer", a.pointer}, {"label", a.label}});
   for (const SweepPoint& p : points) pts.push_back({{"index", p.index}, {"values", p.values}});
-  Json meta{{"kind", "sweep"}, {"tool_version", core::tool_version()}, {"config", c.raw},
-            {"seed", c.seed},  {"mode", c.grid ? "grid" : "list"},     {"axes", axes},
-            {"points", pts}};
+  // "format": the layout of results.csv and meta.json; shards of another layout do not merge.
+  Json meta{{"kind", "sweep"}, {"format", 1},    {"tool_version", core::tool_version()},
+            {"config", c.raw}, {"seed", c.seed}, {"mode", c.grid ? "grid" : "list"},
+            {"axes", axes},    {"points", pts}};
   if (shard) meta["shard"] = {{"index", shard->index}, {"count", shard->count}};
   return meta;
 }

@@ -2,8 +2,9 @@
 // Output folder:
 //   results.csv        one row per point, measure and quantity (and x, e.g. range, for curves):
 //                      point,<axis labels...>,measure,quantity,x_name,x,value,unit
-//   meta.json          config, seed, axes, every point's values, shard, tool version (no wall
-//                      time: shards merge into the bytes of one run)
+//   meta.json          config, seed, axes, every point's values, shard, format, tool version
+//                      (no wall time: shards merge into the bytes of one run; shards of other
+//                      builds merge too, compared by output_identity, dataset_run.h)
 //   plots/*.png        one line plot per measure and quantity (sweep_plots.h)
 //   raysense_run.json  the run record (status, command line, wall time)
 // The whole config and every point's scene and sensor are checked before the folder is touched.

@@ -17,12 +17,15 @@
 #include "recognition/lwir_stack_io.h"
 #include "sim/core/error.h"
 #include "sim/core/hash.h"
+#include "sim/core/json_io.h"
 #include "sim/core/progress.h"
+#include "sim/core/run_meta.h"
 #include "sim/pipeline/dataset_run.h"
 
 using namespace raysense;
 using namespace datasettest;
 namespace rec = raysense::recognition;
+using core::Json;
 
 namespace {
 struct TempDir {
@@ -169,6 +172,72 @@ TEST_CASE("a folder holding another dataset is refused before anything is writte
     CHECK(e.location() == "-o");
   }
   CHECK(snapshot(t.path / "out") == before);
+}
+
+namespace {
+// Rewrites a folder's meta.json as another build of raysense would have written it.
+void stamp_version(const fs::path& dir, const std::string& version) {
+  Json meta = core::load_json_file((dir / "meta.json").string());
+  meta["version"] = version;
+  core::write_json_file((dir / "meta.json").string(), meta);
+}
+// Every file's bytes but meta.json's (which records the builds that wrote the folder).
+std::map<std::string, std::string> snapshot_but_meta(const fs::path& dir) {
+  auto s = snapshot(dir);
+  s.erase("meta.json");
+  return s;
+}
+}  // namespace
+
+TEST_CASE("a dataset started by another build (new commit) resumes; meta.json lists both",
+          "[dataset]") {
+  TempDir t("rebuild");
+  write_text(t.path / "tt.json", tiny_turntable_config());
+  pipeline::run_dataset(tiny_run(t.path / "tt.json", t.path / "one"));
+  auto o = tiny_run(t.path / "tt.json", t.path / "two");
+  o.max_new_frames = 2;
+  pipeline::run_dataset(o);
+  stamp_version(t.path / "two", "0.0.0-older-commit");
+  o.max_new_frames = 0;
+  const auto rest = pipeline::run_dataset(o);
+  CHECK(rest.complete);
+  CHECK(rest.frames_skipped == 2);  // the other build's frames are kept
+  CHECK(rest.frames_rendered == 4);
+  CHECK(snapshot_but_meta(t.path / "two") == snapshot_but_meta(t.path / "one"));
+  const Json one = core::load_json_file((t.path / "one" / "meta.json").string());
+  const Json two = core::load_json_file((t.path / "two" / "meta.json").string());
+  CHECK(pipeline::output_identity(two) == pipeline::output_identity(one));
+  CHECK(two["version"] == "0.0.0-older-commit");
+  CHECK(two[pipeline::kOtherVersions] == Json::array({core::tool_version()}));
+  CHECK_FALSE(one.contains(pipeline::kOtherVersions));
+  // A folder of another layout (format) is still refused, untouched.
+  Json old_format = two;
+  old_format["format"] = pipeline::kDatasetFormat + 1;
+  core::write_json_file((t.path / "two" / "meta.json").string(), old_format);
+  const auto before = snapshot(t.path / "two");
+  CHECK_THROWS_AS(pipeline::run_dataset(o), InputError);
+  CHECK(snapshot(t.path / "two") == before);
+}
+
+TEST_CASE("shards rendered by different builds merge; the merged meta.json lists both",
+          "[dataset]") {
+  TempDir t("shard_builds");
+  write_text(t.path / "tt.json", tiny_turntable_config());
+  pipeline::run_dataset(tiny_run(t.path / "tt.json", t.path / "one"));
+  std::vector<std::string> shards;
+  for (int i = 0; i < 2; ++i) {
+    auto o = tiny_run(t.path / "tt.json", t.path / ("s" + std::to_string(i)));
+    o.shard = {i, 2};
+    pipeline::run_dataset(o);
+    shards.push_back(o.out_dir);
+  }
+  stamp_version(t.path / "s1", "0.0.0-rerun-after-rebuild");
+  const auto merged = pipeline::merge_dataset_shards(shards, (t.path / "m").string(), true);
+  CHECK(merged.complete);
+  CHECK(snapshot_but_meta(t.path / "m") == snapshot_but_meta(t.path / "one"));
+  const Json m = core::load_json_file((t.path / "m" / "meta.json").string());
+  CHECK(m["version"] == core::tool_version());
+  CHECK(m[pipeline::kOtherVersions] == Json::array({"0.0.0-rerun-after-rebuild"}));
 }
 
 TEST_CASE("pol_lwir: frames renamed into sequences, COCO assembled, read back", "[dataset]") {
