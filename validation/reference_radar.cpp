@@ -41,13 +41,4 @@ radar::RadarConfig reference_radar(const core::Json& overrides) {
   return radar::apply_radar_overrides(base, core::JsonView(overrides, "validation radar"));
 }
 
-core::Json sector_scan(double start_deg, double stop_deg, int count) {
-  return {{"scan",
-           {{"mode", "sector"},
-            {"start_az_deg", start_deg},
-            {"stop_az_deg", stop_deg},
-            {"azimuth_count", count},
-            {"scan_rate_deg_s", 1.0}}}};
-}
-
 }  // namespace raysense::validation

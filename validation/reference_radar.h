@@ -5,6 +5,7 @@
 #pragma once
 
 #include "sensors/radar/radar_config.h"
+#include "sensors/radar/scan.h"
 #include "sim/core/json_io.h"
 
 namespace raysense::validation {
@@ -15,7 +16,8 @@ constexpr double kReferenceBeamwidthDeg = 1.8;
 // The validation radar with a JSON merge patch (sensors/radar/presets.h rules) on top.
 radar::RadarConfig reference_radar(const core::Json& overrides = core::Json::object());
 
-// {"scan": sector from start to stop with `count` azimuths}, for reference_radar's overrides.
-core::Json sector_scan(double start_deg, double stop_deg, int count);
+// {"scan": sector from start to stop with `count` azimuths}, for reference_radar's overrides: the
+// radar module's one definition (sensors/radar/scan.h), which the radar tests use too.
+using radar::sector_scan;
 
 }  // namespace raysense::validation

@@ -92,4 +92,13 @@ ScanConfig parse_scan(const core::JsonView& v) {
   return s;
 }
 
+core::Json sector_scan(double start_az_deg, double stop_az_deg, int azimuth_count) {
+  return {{"scan",
+           {{"mode", "sector"},
+            {"start_az_deg", start_az_deg},
+            {"stop_az_deg", stop_az_deg},
+            {"azimuth_count", azimuth_count},
+            {"scan_rate_deg_s", 1.0}}}};
+}
+
 }  // namespace raysense::radar

@@ -29,4 +29,9 @@ struct ScanConfig {
 //  "rotation_rate_hz" (full) | "scan_rate_deg_s" + optional "flyback_time_s" (sector)}
 ScanConfig parse_scan(const core::JsonView& v);
 
+// {"scan": a sector from start to stop azimuth (inclusive) in azimuth_count steps at 1 deg/s}: a
+// merge patch for a radar config (presets.h overrides, validation::reference_radar) that tests
+// and single-frame checks aim with. The rate only sets acquisition times.
+core::Json sector_scan(double start_az_deg, double stop_az_deg, int azimuth_count);
+
 }  // namespace raysense::radar

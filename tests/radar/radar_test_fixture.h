@@ -1,6 +1,6 @@
-// Shared fixture of the whole-radar tests: a Navtech preset made noise-free in effect and sector
-// scans; the minimal world, render helper and measurements are validation/radar_world.h's (the
-// validation checks use them with their own radar).
+// Shared fixture of the whole-radar tests: a Navtech preset made noise-free in effect (sector
+// scans: sector_scan, sensors/radar/scan.h); the minimal world, render helper and measurements are
+// validation/radar_world.h's (the validation checks use them with their own radar).
 #pragma once
 
 #include <algorithm>
@@ -9,6 +9,7 @@
 
 #include "sensors/radar/presets.h"
 #include "sensors/radar/radar_sensor.h"
+#include "sensors/radar/scan.h"
 #include "tests/common/canonical_meshes.h"
 #include "validation/radar_world.h"
 
@@ -25,15 +26,6 @@ inline RadarConfig navtech(const Json& extra) {
                                   "background_clutter": {"enabled": false}})");
   o.merge_patch(extra);
   return load_radar_preset("navtech_cts350x", core::JsonView(o, "test"));
-}
-
-inline Json sector(double start_deg, double stop_deg, int count) {
-  return {{"scan",
-           {{"mode", "sector"},
-            {"start_az_deg", start_deg},
-            {"stop_az_deg", stop_deg},
-            {"azimuth_count", count},
-            {"scan_rate_deg_s", 1.0}}}};
 }
 
 }  // namespace raysense::testing

@@ -127,7 +127,7 @@ TEST_CASE("fused gain weighting of scene_if matches scene_paths through the dire
   SECTION("sector scan: trihedrals, a plate, one target high in elevation, rough ground") {
     // 7 steps 1 deg apart: every path is seen by ~5 steps (the -25 dB extent is +-2.6 deg).
     Json o = azimuth_cuts(floored);  // keeps its null (floor removal) for the preset merge
-    o.merge_patch(sector(-3, 3, 7));
+    o.merge_patch(sector_scan(-3, 3, 7));
     const RadarConfig cfg = navtech(o);
     World w;
     w.objects.push_back(trihedral_facing(0.1f, at_az_el(25, 0.7, 0), Vec3d::Zero()));
@@ -183,7 +183,7 @@ TEST_CASE("a target off boresight in elevation is weighted by the two-way elevat
   // 1.8 deg Gaussian cuts): the power ratio must be G_t,el(e) G_r,el(e), read from the antenna
   // pattern itself. Both azimuth-cut kinds, since the Gaussian one weights in the log domain.
   const bool sinc_az = GENERATE(false, true);
-  Json o = sector(0, 0, 1);
+  Json o = sector_scan(0, 0, 1);
   if (sinc_az) {
     const Json sinc_cut = {{"type", "sinc"}, {"beamwidth_deg", 1.8}};
     o["transmitter"]["antenna"]["azimuth"] = sinc_cut;

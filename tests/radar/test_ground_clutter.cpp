@@ -163,7 +163,7 @@ TEST_CASE("a wall leaves the ground behind it in shadow, at the receiver's therm
   // The Navtech preset as shipped (its transmitter, receiver chain, output stage; no leakage
   // ring), pitched 4 deg down from 1.8 m so that its 1.8 deg beam lies on the ground at 18-36 m
   // (grazing 5.7-2.9 deg). A 10 m x 3 m concrete wall 8 m ahead hides |az| < 32 deg behind it.
-  Json o = sector(-50.0, 50.0, 51);
+  Json o = sector_scan(-50.0, 50.0, 51);
   o["leakage"] = {{"enabled", false}};
   const RadarConfig cfg = load_radar_preset("navtech_cts350x", core::JsonView(o, "test"));
   REQUIRE_FALSE(cfg.background_clutter.enabled);  // the preset's default: no texture

@@ -23,7 +23,7 @@ using core::Vec3d;
 using namespace raysense::testing;
 
 TEST_CASE("radar frames are bit-identical for 1 and 2 threads") {
-  const RadarConfig cfg = navtech(sector(-5, 5, 12));
+  const RadarConfig cfg = navtech(sector_scan(-5, 5, 12));
   World w;
   w.objects.push_back(trihedral_facing(0.1f, Vec3d(20, 1, 0), Vec3d::Zero()));
   w.objects.push_back({testing::plate(100, 100), {}});

@@ -15,7 +15,7 @@ using namespace raysense::testing;
 using core::Vec3d;
 
 TEST_CASE("a trihedral at 50 m loses 2 gamma R in rain (clutter off)") {
-  const RadarConfig cfg = navtech(sector(0, 0, 1));
+  const RadarConfig cfg = navtech(sector_scan(0, 0, 1));
   const double f = cfg.waveform.centre_frequency_hz();
   const int bin = 288;  // 50 m on a bin centre
   const double R = bin * cfg.range_bin_m();
@@ -47,7 +47,7 @@ TEST_CASE("a trihedral at 50 m loses 2 gamma R in rain (clutter off)") {
 TEST_CASE("rain volume clutter raises the background monotonically with rain rate") {
   // An empty scene: the only returns are rain drops (plus noise). Median bin power over 10-90 m
   // and 10 azimuths must grow with the rate (eta ~ R^1.x, attenuation too weak at 90 m to undo it).
-  const RadarConfig cfg = navtech(sector(-4.5, 4.5, 10));
+  const RadarConfig cfg = navtech(sector_scan(-4.5, 4.5, 10));
   const double f = cfg.waveform.centre_frequency_hz();
   World empty;
   TracingConfig tr;
