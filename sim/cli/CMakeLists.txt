@@ -5,7 +5,7 @@
 set(cli_srcs ${CMAKE_CURRENT_SOURCE_DIR}/cmd_scene.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cmd_render.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/cmd_rcs.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cmd_bench.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/cli_checks.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cmd_dataset.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/cmd_sweep.cpp)
+    ${CMAKE_CURRENT_SOURCE_DIR}/cmd_sweep.cpp ${CMAKE_CURRENT_SOURCE_DIR}/learn_dispatch.cpp)
 set(cli_deps raysense_pipeline)
 set(cli_defs RAYSENSE_HAVE_RENDER)
 if(TARGET raysense_lwir)

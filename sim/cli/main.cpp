@@ -5,6 +5,7 @@
 
 #include "sim/cli/cli_checks.h"
 #include "sim/cli/commands.h"
+#include "sim/cli/learn_dispatch.h"
 #include "sim/core/error.h"
 #include "sim/core/progress.h"
 #include "sim/core/run_meta.h"
@@ -20,22 +21,6 @@
 #include <cstring>
 #include <string>
 namespace {
-bool is_learning_command(int argc, char** argv) {
-  for (int i = 1; i < argc; ++i) {  // first word that is not a global option or its value
-    const std::string a = argv[i];
-    if (a == "-j" || a == "--threads")
-      ++i;
-    else if (a[0] != '-') {
-      if (a == "train" || a == "predict") return true;
-      if (a != "detect") return false;
-      for (int k = i + 1; k < argc; ++k)
-        if (std::string(argv[k]) == "--model" || std::string(argv[k]).rfind("--model=", 0) == 0)
-          return true;
-      return false;
-    }
-  }
-  return false;
-}
 int exec_learn(char** argv) {
   char self[PATH_MAX];
   const ssize_t len = readlink("/proc/self/exe", self, sizeof self - 1);
@@ -58,8 +43,15 @@ GlobalOptions& global_options() {
 
 int main(int argc, char** argv) {
   using namespace raysense;
-#ifdef RAYSENSE_LEARN_DISPATCH
-  if (is_learning_command(argc, argv)) return exec_learn(argv);
+#if defined(RAYSENSE_LEARN_DISPATCH)
+  if (!cli::learning_command(argc, argv).empty()) return exec_learn(argv);
+#elif defined(RAYSENSE_HAVE_RECOGNITION) && !defined(RAYSENSE_LEARN_EXE)
+  // Without LibTorch the learning commands' options are not registered: say why, not "unknown
+  // option --data".
+  if (const std::string learn = cli::learning_command(argc, argv); !learn.empty()) {
+    std::fprintf(stderr, "error: %s\n", cli::without_torch_error(learn).what());
+    return 2;
+  }
 #endif
   core::set_command_line(argc, argv);
   CLI::App app{"raysense: physics-based FMCW radar and polarised LWIR sensor simulator"};

@@ -164,7 +164,8 @@ TEST_CASE("bad inputs: exit 2, found/expected, nothing written, fast", "[cli][ba
       {"bench --repeats 0", "bench --repeats 0"},
   };
 #ifdef RAYSENSE_TEST_HAVE_CNN
-  // Only a LibTorch build has `predict` (without it the command is a runtime refusal, exit 1).
+  // Only a LibTorch build checks `predict`'s inputs (without it every learning command is one
+  // refusal, exit 2: tests/cli/test_cli_learn_dispatch.cpp).
   table.push_back({"predict with a model that is not a LibTorch archive",
                    "predict {T}/ok.json {T}/data -o {O}/p.json"});
   table.push_back(
