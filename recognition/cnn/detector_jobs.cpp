@@ -156,6 +156,17 @@ TrainDetectorResult run_train_detector_job(const TrainDetectorOptions& opt,
     spec.downsample = is.downsample;
     say("fine-tuning " + detector_model_path(opt.init_from));
   }
+  // A folder of the other sensor: name the flag the user most likely forgot.
+  for (const auto& d : opt.data_dirs) {
+    std::error_code dec;
+    const bool radar_seq = fs::is_directory(fs::path(d) / "Navtech_Polar", dec) ||
+                           fs::is_directory(fs::path(d) / "Navtech_Cartesian", dec);
+    if (!lwir && is_lwir_sequence_dir(d))
+      throw InputError(d, "--sensor", "radar for an LWIR stack folder (stokes/)",
+                       "--sensor lwir [--stack I|IQU|IPphi]");
+    if (lwir && radar_seq)
+      throw InputError(d, "--sensor", "lwir for a RADIATE sequence", "--sensor radar");
+  }
   std::vector<DetectionFrame> all = load_frames(spec, opt.data_dirs, opt.frames, classes, true);
   if (all.empty()) throw InputError(opt.data_dirs[0], "--data", "no frames", "labelled frames");
   if (classes.empty())

@@ -613,7 +613,7 @@ CLI::App* add_train_detector(CLI::App& train) {
       ->check(integer_in(0, INT64_MAX));
   cmd->add_flag(
       "--no-augment", [o](std::size_t) { o->job.cfg.augment = false; },
-      "no flips / 90-degree rotations");
+      "no flips / 90-degree rotations (radar), no left-right mirror (lwir)");
   cmd->add_option("--torch-threads", j.cfg.threads, "LibTorch threads (default: -j or 1)")
       ->check(integer_in(0, 1024));
 #endif

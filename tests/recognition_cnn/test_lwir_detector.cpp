@@ -215,6 +215,22 @@ TEST_CASE("LWIR detector refuses a folder or model of another sensor or stack", 
   } catch (const InputError& e) {
     CHECK(e.location() == "--init-from");
   }
+  // An LWIR folder trained as radar (the forgotten --sensor lwir) and the converse.
+  auto as_radar = tiny_job(t.path / "seq", t.path / "r", "");
+  as_radar.sensor = "radar";
+  try {
+    run_train_detector_job(as_radar);
+    FAIL("trained a radar model on an LWIR folder");
+  } catch (const InputError& e) {
+    CHECK(e.location() == "--sensor");
+  }
+  auto as_lwir = tiny_job(t.path / "radar", t.path / "l", "I");
+  try {
+    run_train_detector_job(as_lwir);
+    FAIL("trained an LWIR model on a RADIATE folder");
+  } catch (const InputError& e) {
+    CHECK(e.location() == "--sensor");
+  }
   // --stack with --sensor radar, and an unknown stack.
   auto bad = tiny_job(t.path / "seq", t.path / "bad", "IQU");
   bad.sensor = "radar";
