@@ -15,6 +15,7 @@
 #include "sim/core/run_meta.h"
 #include "sim/pipeline/output_folder.h"
 #include "validation/check.h"
+#include "validation/check_realism.h"
 #include "validation/report.h"
 
 namespace raysense::cli {
@@ -24,6 +25,8 @@ struct ValidateArgs {
   bool quick = false, overwrite = false;
   std::string out = "validation_report";
   std::string only;  // comma-separated check ids; empty: all
+  // Optional realism rows: a real RADIATE sequence, a simulated one, the real frames compared.
+  std::string realism_real, realism_sim, realism_frames = "6-9";
 };
 
 // Non-zero exit without an error message of its own (the table says what failed).
@@ -54,12 +57,30 @@ std::vector<std::string> selected_ids(const std::string& only) {
 
 void run_validate(const ValidateArgs& a) {
   const std::vector<std::string> ids = selected_ids(a.only);  // bad input before any output
+  const bool realism = !a.realism_real.empty() || !a.realism_sim.empty();
+  validation::FrameRange realism_frames;
+  if (realism) {
+    if (a.realism_real.empty())
+      throw InputError("", "--realism-real", "nothing", "a real RADIATE folder with --realism-sim");
+    if (a.realism_sim.empty())
+      throw InputError("", "--realism-sim", "nothing",
+                       "a simulated RADIATE folder with --realism-real");
+    realism_frames = validation::parse_frame_range(a.realism_frames, "--realism-frames");
+    validation::load_polar_sequence(a.realism_real, realism_frames, "--realism-frames");
+    validation::load_polar_sequence(a.realism_sim, std::nullopt, "");
+  }
   check_output_dir("--output", a.out);
   pipeline::prepare_output_folder(a.out, a.overwrite);
   const validation::Effort effort =
       a.quick ? validation::Effort::kQuick : validation::Effort::kFull;
   core::ThreadScope threads(global_options().threads);
-  pipeline::RunRecord record(a.out, {{"command", "validate"}, {"quick", a.quick}, {"only", a.only}},
+  pipeline::RunRecord record(a.out,
+                             {{"command", "validate"},
+                              {"quick", a.quick},
+                              {"only", a.only},
+                              {"realism_real", a.realism_real},
+                              {"realism_sim", a.realism_sim},
+                              {"realism_frames", a.realism_frames}},
                              0);
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<validation::CheckReport> reports;
@@ -70,6 +91,17 @@ void run_validate(const ValidateArgs& a) {
     failed += !reports.back().pass();
     if (!global_options().quiet)
       std::fprintf(stderr, "validate: %s %s (%.1f s)\n", id.c_str(),
+                   reports.back().pass() ? "pass" : "FAIL", reports.back().seconds);
+  }
+  if (realism) {
+    if (!global_options().quiet) std::fprintf(stderr, "validate: realism ...\n");
+    const auto t_realism = std::chrono::steady_clock::now();
+    reports.push_back(validation::check_realism(a.realism_real, a.realism_sim, realism_frames));
+    reports.back().seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t_realism).count();
+    failed += !reports.back().pass();
+    if (!global_options().quiet)
+      std::fprintf(stderr, "validate: realism %s (%.1f s)\n",
                    reports.back().pass() ? "pass" : "FAIL", reports.back().seconds);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -95,6 +127,14 @@ void add_validate_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--overwrite", a->overwrite, "replace an earlier report in the folder");
   cmd->add_option("--only", a->only, "comma-separated check ids (default: all)");
+  cmd->add_option("--realism-real", a->realism_real,
+                  "real RADIATE sequence: adds the realism rows (with --realism-sim)");
+  cmd->add_option(
+      "--realism-sim", a->realism_sim,
+      "simulated RADIATE sequence (raysense render --sensor radar) for the realism rows");
+  cmd->add_option("--realism-frames", a->realism_frames,
+                  "real frames compared, FIRST-LAST (not the output stage's calibration frames)")
+      ->capture_default_str();
 #ifdef RAYSENSE_HAVE_VALIDATE_REALISM
   add_validate_realism(*cmd);
   cmd->require_subcommand(0, 1);
