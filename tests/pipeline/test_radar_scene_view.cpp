@@ -1,6 +1,9 @@
 // The radar's scene view (sim/pipeline/radar_scene_view.h): the ground plane of the image-method
-// multipath is found by geometry (the largest static flat horizontal sheet), not by mesh name.
+// multipath is found by geometry (the largest static flat horizontal sheet), not by mesh name;
+// a scene whose movable objects do not move is static (one trace, no motion sectors).
 #include <catch2/catch.hpp>
+
+#include <opencv2/core.hpp>
 
 #include "scenes/scene.h"
 #include "sim/pipeline/radar_scene_view.h"
@@ -44,4 +47,41 @@ TEST_CASE("the ground plane is the largest static flat horizontal sheet", "[pipe
   core::Json ramp = plane;
   ramp["pose"]["pitch_deg"] = 10;
   CHECK_FALSE(ground_of({ramp, box}).has_value());
+}
+
+TEST_CASE("movable objects that never move leave the scene static: one trace, same bits",
+          "[pipeline][radar]") {
+  // lab_300ghz marks the turntable and the trolley movable but gives them no velocity and no
+  // trajectory, and has no ego trajectory: the radar must trace it once, not per motion sector.
+  scenes::Scene s =
+      scenes::load_scene(std::string(RAYSENSE_SOURCE_DIR) + "/scenes/examples/lab_300ghz.json");
+  std::size_t movable = 0;
+  for (const auto& o : s.objects) movable += o.movable;
+  REQUIRE(movable == 2);
+  // Small enough to render in about a second: 31 azimuths, 0.2 deg tubes, 1024 samples.
+  s.sensors[0].overrides = core::Json::parse(R"({
+    "waveform": {"samples": 1024, "adc_rate_hz": 1.024e6},
+    "processing": {"fft_size": 1024, "range_bins": 512},
+    "scan": {"azimuth_count": 31},
+    "tracing": {"ray_step_az_deg": 0.2, "ray_step_el_deg": 0.2, "max_bounces": 2}})");
+  const radar::RadarSensor sensor = pipeline::make_radar_sensor(s, 0);
+  pipeline::RadarSceneBinding still(s, 0, sensor.config(), 0.0);
+  CHECK_FALSE(still.dynamic());
+  CHECK_FALSE(still.view().set_time);
+  // What skipping saves, and that it changes nothing: the same scene traced per motion sector
+  // (a set_time that moves nothing) gives the same bits with more tubes (the sectors' margins).
+  pipeline::RadarSceneBinding sectored(s, 0, sensor.config(), 0.0);
+  sectored.view().set_time = [](double, radar::RadarSceneView&) {};
+  radar::RadarRenderStats one, many;
+  const auto a = sensor.render(still.view(), still.sensor_pose(0), 300, 0, {}, &one);
+  const auto b = sensor.render(sectored.view(), sectored.sensor_pose(0), 300, 0, {}, &many);
+  CHECK(many.sbr.tubes > one.sbr.tubes);
+  REQUIRE(a.power_w.size() == b.power_w.size());
+  for (std::size_t r = 0; r < a.power_w.size(); ++r)
+    CHECK(cv::countNonZero(a.power_w[r] != b.power_w[r]) == 0);
+  // Anything that does move makes it dynamic again.
+  s.objects[*s.find_object("trolley")].velocity_m_s = core::Vec3d(0.5, 0, 0);
+  pipeline::RadarSceneBinding moving(s, 0, sensor.config(), 0.0);
+  CHECK(moving.dynamic());
+  CHECK(bool(moving.view().set_time));
 }
