@@ -3,8 +3,9 @@
 // buildings, kerbs, pavements, fences, poles, signs and vegetation from the builtins; road actors
 // of the 8 RADIATE classes on lanes, pavements and crossings with realistic speeds and headings;
 // an ego vehicle driving its lane; the weather of the sequence. Parked cars stand in a 2.4 m
-// parking lane between the traffic lane and the kerb (the kerb moves out on a side with one). Returns scene-file JSON
-// (scenes::parse_scene reads it); the caller adds the sensors (mounted in the ego frame).
+// parking lane between the traffic lane and the kerb (the kerb moves out on a side with one).
+// Returns scene-file JSON (scenes::parse_scene reads it); the caller adds the sensors (mounted in
+// the ego frame).
 #pragma once
 
 #include <cstdint>
