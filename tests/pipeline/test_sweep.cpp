@@ -287,6 +287,17 @@ TEST_CASE("sweep shards merge into the bytes of one run; results.csv reads back"
   for (const auto& p : meta["points"]) values.push_back(p["values"].get<std::vector<Json>>());
   CHECK(pipeline::results_csv({"bandwidth (Hz)"}, values, rows) ==
         slurp(t.path / "one" / "results.csv"));
+  // A shard rerun by another build (new commit) still merges; meta.json lists its version.
+  Json s1 = core::load_json_file(shards[1] + "/meta.json");
+  s1["tool_version"] = "0.0.0-rerun-after-rebuild";
+  core::write_json_file(shards[1] + "/meta.json", s1);
+  const std::string merged2 = (t.path / "merged2").string();
+  pipeline::merge_sweep_shards(shards, merged2, false, true);
+  CHECK(slurp(fs::path(merged2) / "results.csv") == slurp(t.path / "one" / "results.csv"));
+  const Json m2 = core::load_json_file(merged2 + "/meta.json");
+  CHECK(m2["tool_version"] == meta["tool_version"]);
+  CHECK(m2[pipeline::kOtherVersions] == Json::array({"0.0.0-rerun-after-rebuild"}));
+  CHECK(pipeline::output_identity(m2) == pipeline::output_identity(meta));
   // A second run into the same folder needs --overwrite.
   o.out_dir = (t.path / "one").string();
   o.shard = {};
