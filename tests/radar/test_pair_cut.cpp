@@ -44,7 +44,7 @@ TEST_CASE("the pair cut changes the scene signal only far below the thermal nois
   const bool floored = GENERATE(true, false);
   INFO((floored ? "preset sinc cuts with the far-sidelobe floor" : "sinc cuts without a floor"));
   // The preset's own 10 mW (the fixture's 1 kW would lift every path 50 dB over the noise).
-  Json o = sector(-18, 18, 41);
+  Json o = sector_scan(-18, 18, 41);
   o["transmitter"]["power_w"] = 0.01;
   if (!floored) {
     const Json sinc = {{"type", "sinc"}, {"beamwidth_deg", 1.8}, {"sidelobe_floor_db", nullptr}};
