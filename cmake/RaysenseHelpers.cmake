@@ -33,7 +33,9 @@ function(raysense_test name dir)
   # reports cases by name and `ctest -j` spreads them over the cores.
   catch_discover_tests(${name}
     TEST_PREFIX "${name}:"
-    EXTRA_ARGS --use-colour no
+    # -w NoTests: a CTest entry whose name filter matches no test case fails instead of passing
+    # (a ";" in a test name once split it into two entries that ran nothing).
+    EXTRA_ARGS --use-colour no -w NoTests
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     PROPERTIES TIMEOUT 900)
 endfunction()

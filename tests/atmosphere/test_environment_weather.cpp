@@ -46,7 +46,7 @@ TEST_CASE("scene environments map to the same Weather as the weather strings",
   }
 }
 
-TEST_CASE("a scene's sky temperature overrides the model; its ranges are the atmosphere's",
+TEST_CASE("a scene's sky temperature overrides the model, and its ranges are the atmosphere's",
           "[atmosphere][weather]") {
   scenes::Environment e;
   e.sky_temperature_K = 250.0;

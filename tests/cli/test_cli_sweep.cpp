@@ -45,7 +45,7 @@ TEST_CASE("sweep: bad configs exit 2 with the pointer, nothing written", "[cli][
   }
 }
 
-TEST_CASE("sweep: 2 shards as processes merged = one run; outputs present", "[cli][sweep]") {
+TEST_CASE("sweep: 2 shards as processes merged = one run, and outputs present", "[cli][sweep]") {
   TempDir t("sweep_shards");
   Json d = bandwidth_example();
   d["axes"][0]["values"] = {1e9, 2e9, 4e9};

@@ -61,7 +61,7 @@ TEST_CASE("validate refuses an earlier report without --overwrite and an unknown
   CHECK_FALSE(fs::exists(fresh));  // nothing written
 }
 
-TEST_CASE("rcs --plot writes a polar PNG; a bad plot path exits 2 before any output",
+TEST_CASE("rcs --plot writes a polar PNG, and a bad plot path exits 2 before any output",
           "[cli][rcs][plot]") {
   TempDir dir("rcs_plot");
   const fs::path csv = dir / "rcs.csv", png = dir / "rcs.png";
@@ -83,7 +83,7 @@ TEST_CASE("rcs --plot writes a polar PNG; a bad plot path exits 2 before any out
   CHECK_FALSE(fs::exists(csv2));
 }
 
-TEST_CASE("atten --plot writes attenuation vs frequency; a bad plot path exits 2",
+TEST_CASE("atten --plot writes attenuation vs frequency, and a bad plot path exits 2",
           "[cli][atten][plot]") {
   TempDir dir("atten_plot");
   const fs::path png = dir / "atten.png";

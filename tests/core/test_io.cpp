@@ -89,7 +89,7 @@ TEST_CASE("PNG 8/16-bit and multi-channel EXR round-trip exactly") {
   CHECK_THROWS_AS(read_png((d / "junk.png").string()), InputError);
 }
 
-TEST_CASE("EXR header attributes round-trip; a Y channel is what OpenCV reads") {
+TEST_CASE("EXR header attributes round-trip, and a Y channel is what OpenCV reads") {
   // raysense writes "raysense.axes"/"raysense.units" into its EXRs and repeats the main channel as
   // "Y", because OpenCV's EXR decoder takes only Y/R/G/B/A channels (a file of "power_W" alone
   // reads as empty there). Exact: float32 round trips, strings byte-equal.

@@ -223,7 +223,7 @@ TEST_CASE("plots: bad input is an InputError and writes nothing", "[plot]") {
   CHECK(!fs::exists(png));
 }
 
-TEST_CASE("line plot: fixed axis ends widen the axes; with both axes given, no data is valid",
+TEST_CASE("line plot: fixed axis ends widen the axes, and with both axes given, no data is valid",
           "[plot]") {
   const fs::path d = temp_dir("fixed");
   PlotSpec spec;

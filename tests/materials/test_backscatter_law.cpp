@@ -108,7 +108,7 @@ TEST_CASE("backscatter laws are strict: bad blocks are InputErrors at their poin
   CHECK_THAT(error_of(material_with(bad)), Catch::Contains("/materials/0/radar/backscatter"));
 }
 
-TEST_CASE("the standard ground materials carry published laws valid at 77 GHz; targets do not") {
+TEST_CASE("the standard ground materials carry published laws valid at 77 GHz, and targets do not") {
   const MaterialLibrary lib =
       MaterialLibrary::load(std::string(RAYSENSE_SOURCE_DIR) + "/materials/library/standard.json");
   for (const char* name : {"asphalt", "concrete", "grass", "gravel"}) {

@@ -230,7 +230,7 @@ TEST_CASE("bad library files are InputErrors naming the JSON pointer") {
   }
 }
 
-TEST_CASE("merging a second file adds materials; a clash leaves the library unchanged") {
+TEST_CASE("merging a second file adds materials, and a clash leaves the library unchanged") {
   const std::string a = write_temp("merge_a", library_text(valid_material("alpha")));
   const std::string b = write_temp(
       "merge_b",

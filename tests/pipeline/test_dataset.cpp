@@ -189,7 +189,7 @@ std::map<std::string, std::string> snapshot_but_meta(const fs::path& dir) {
 }
 }  // namespace
 
-TEST_CASE("a dataset started by another build (new commit) resumes; meta.json lists both",
+TEST_CASE("a dataset started by another build (new commit) resumes, and meta.json lists both",
           "[dataset]") {
   TempDir t("rebuild");
   write_text(t.path / "tt.json", tiny_turntable_config());
@@ -219,7 +219,7 @@ TEST_CASE("a dataset started by another build (new commit) resumes; meta.json li
   CHECK(snapshot(t.path / "two") == before);
 }
 
-TEST_CASE("shards rendered by different builds merge; the merged meta.json lists both",
+TEST_CASE("shards rendered by different builds merge, and the merged meta.json lists both",
           "[dataset]") {
   TempDir t("shard_builds");
   write_text(t.path / "tt.json", tiny_turntable_config());

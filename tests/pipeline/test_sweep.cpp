@@ -251,7 +251,7 @@ TEST_CASE("rain sweep: detection range of a 10 dBsm target within 1 dB of the li
   CHECK(ranges_found[1] < 0.8 * ranges_found[0]);  // rain costs range (budget: 488 -> 327 m)
 }
 
-TEST_CASE("sweep shards merge into the bytes of one run; results.csv reads back",
+TEST_CASE("sweep shards merge into the bytes of one run, and results.csv reads back",
           "[pipeline][sweep]") {
   // A cheap sweep: SNR of a trihedral at two ranges, three bandwidths, 2 shards.
   Json d = example("bandwidth.json");

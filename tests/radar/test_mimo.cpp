@@ -217,7 +217,7 @@ TEST_CASE("point target elevation from TX2's raised row", "[radar][mimo]") {
   CHECK(core::rad_to_deg(pt.azimuth_rad) == Approx(10).margin(1.0));
 }
 
-TEST_CASE("virtual-array angle resolution is lambda/(N d); Rayleigh-limit pair resolved",
+TEST_CASE("virtual-array angle resolution is lambda/(N d), and Rayleigh-limit pair resolved",
           "[radar][mimo]") {
   // Rectangular angle window: the uniform array's first null sits at sin = lambda / (N d).
   const MimoConfig c = awr(Json::parse(R"({"processing": {"angle_window": "rectangular",

@@ -46,7 +46,7 @@ TEST_CASE("centre targets: peak, Gaussian, offset, log size and doubled angle", 
   for (float v : none.heatmap) CHECK(v == 0.0f);
 }
 
-TEST_CASE("centre decoding recovers rendered boxes; angle modulo pi", "[centre]") {
+TEST_CASE("centre decoding recovers rendered boxes, and angle modulo pi", "[centre]") {
   const CentreGrid g = grid8(2);
   const ClassBox a{{13, 9, 8, 4, 0.4}, 0, 1}, b{{25.5, 21.75, 6, 3, 2.0}, 1, 1};
   const auto dec = decode_centre_maps(render_centre_targets({a, b}, g), 0.5, 10);

@@ -134,7 +134,7 @@ void blobs(uint64_t seed, int n, std::vector<std::vector<double>>& x, std::vecto
 }
 }  // namespace
 
-TEST_CASE("SVM: vote shares follow OpenCV's prediction; JSON round trip predicts identically",
+TEST_CASE("SVM: vote shares follow OpenCV's prediction, and JSON round trip predicts identically",
           "[svm]") {
   std::vector<std::vector<double>> x, xt;
   std::vector<int> y, yt;
@@ -164,7 +164,7 @@ TEST_CASE("SVM: vote shares follow OpenCV's prediction; JSON round trip predicts
   CHECK(agree == long(xt.size()));
 }
 
-TEST_CASE("SVM: leave-one-out; bad settings and damaged JSON are InputErrors", "[svm]") {
+TEST_CASE("SVM: leave-one-out, and bad settings and damaged JSON are InputErrors", "[svm]") {
   std::vector<std::vector<double>> x;
   std::vector<int> y;
   blobs(3, 30, x, y);

@@ -17,7 +17,7 @@ int at(const cv::Mat& cart, double az_deg, double r) {
 }
 }  // namespace
 
-TEST_CASE("Cartesian remap: azimuth clockwise from +x up; sectors fill only their sector",
+TEST_CASE("Cartesian remap: azimuth clockwise from +x up, and sectors fill only their sector",
           "[radiate][remap]") {
   PolarGrid sector{1.0, -30.0, 1.0, false};  // 61 columns, -30..+30 deg
   cv::Mat polar(100, 61, CV_8U, cv::Scalar(50));

@@ -70,7 +70,7 @@ TEST_CASE("A-ConvNet parameter counts match the layer table", "[cnn]") {
   CHECK(sum == Approx(1.0).epsilon(1e-5));  // softmax output, float32
 }
 
-TEST_CASE("A-ConvNet tiny training run beats chance; checkpoint reloads exactly", "[cnn]") {
+TEST_CASE("A-ConvNet tiny training run beats chance, and checkpoint reloads exactly", "[cnn]") {
   ImageDataset train = shapes(30, 1), val = shapes(10, 2);
   AConvNet net(train.class_names);
   // Small batches and 10× the thesis learning rate so ≤ 45 SGD steps suffice (measured: val

@@ -86,7 +86,7 @@ TEST_CASE("centre detector overfits a tiny synthetic set (AP@0.5 > 0.9)", "[cnn]
   CHECK(ap == Approx(rep.best_validation_ap50).margin(1e-12));
 }
 
-TEST_CASE("centre detector: saved model reloads bit-identically; training is deterministic",
+TEST_CASE("centre detector: saved model reloads bit-identically, and training is deterministic",
           "[cnn][centre]") {
   const auto frames = rectangles(4, 5);
   CentreDetector a = fresh(9), b = fresh(9);

@@ -110,7 +110,7 @@ struct TempDir {
 };
 }  // namespace
 
-TEST_CASE("LWIR detector overfits a tiny synthetic IQU folder; eval-format AP@0.5 > 0.9",
+TEST_CASE("LWIR detector overfits a tiny synthetic IQU folder, and eval-format AP@0.5 > 0.9",
           "[cnn][lwir_det]") {
   TempDir t("raysense_lwir_overfit");
   write_tiny_lwir(t.path / "seq", 6, 11);

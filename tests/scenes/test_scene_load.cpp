@@ -239,7 +239,7 @@ TEST_CASE("a valid scene resolves materials, parts, temperatures and poses") {
   CHECK(format_summary(s, sum).find("triangles") != std::string::npos);
 }
 
-TEST_CASE("actor trajectories drive pose and velocity; ground truth follows") {
+TEST_CASE("actor trajectories drive pose and velocity, and ground truth follows") {
   Json doc = minimal_scene();
   doc["objects"][1]["movable"] = true;
   doc["trajectory"] = Json::parse(R"({"actors": {"crate": [

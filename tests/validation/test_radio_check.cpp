@@ -99,7 +99,7 @@ RadioCheckConfig tiny_config() {
 }
 }  // namespace
 
-TEST_CASE("RADIO vs physics stays within its bound; a broken slope or resolution rule does not",
+TEST_CASE("RADIO vs physics stays within its bound, and a broken slope or resolution rule does not",
           "[validation][radio_check]") {
   const RadioCheckConfig cfg = tiny_config();
   const RenderSet& renders = tiny_renders(cfg);
