@@ -24,6 +24,8 @@ std::vector<EmSurface> resolve_em_surfaces(const materials::MaterialLibrary& lib
     if (!s.pec) s.eps_r = m.radar_permittivity(freq_hz);
     if (m.radar) {
       s.diffuse_S = m.radar->diffuse_S;
+      s.roughness_kh =
+          2.0 * core::kPi * freq_hz / core::kSpeedOfLight_m_s * m.radar->rms_roughness_m;
       s.set_directive_lobe(m.radar->diffuse_alpha_R.value_or(0.0));
       if (m.radar->backscatter && m.radar->backscatter->applies_at(freq_hz))
         s.backscatter = m.radar->backscatter;
@@ -72,7 +74,8 @@ CVec3 reflect_field(const CVec3& E, const Vec3d& d, const Vec3d& n, const EmSurf
   if (surface.pec) {
     const std::complex<double> en =
         n.cast<std::complex<double>>().dot(E);  // dot conjugates lhs; n real
-    return 2.0 * en * n.cast<std::complex<double>>() - E;
+    return surface.roughness_factor(cos_incidence) *
+           (2.0 * en * n.cast<std::complex<double>>() - E);
   }
   Vec3d s = d.cross(n);
   if (s.squaredNorm() < 1e-20) {  // normal incidence: any s perpendicular to d
@@ -85,8 +88,8 @@ CVec3 reflect_field(const CVec3& E, const Vec3d& d, const Vec3d& n, const EmSurf
       materials::fresnel_from_permittivity(surface.eps_r, cos_incidence);
   const std::complex<double> es = s.cast<std::complex<double>>().dot(E);
   const std::complex<double> ep = p_i.cast<std::complex<double>>().dot(E);
-  return f.r_s * es * s.cast<std::complex<double>>() +
-         f.r_p * ep * p_r.cast<std::complex<double>>();
+  return surface.roughness_factor(cos_incidence) * (f.r_s * es * s.cast<std::complex<double>>() +
+                                                    f.r_p * ep * p_r.cast<std::complex<double>>());
 }
 
 Vec3d polarisation_vector(const Vec3d& d, bool horizontal) {

@@ -2,6 +2,7 @@
 // and the vector Fresnel reflection of a complex field at a planar facet.
 #pragma once
 
+#include <cmath>
 #include <complex>
 #include <optional>
 #include <vector>
@@ -22,6 +23,16 @@ struct EmSurface {
   std::complex<double> eps_r{1.0, 0.0};  // engineering convention eps' - j eps''
   double diffuse_S = 0.0;                // Degli-Esposti scattering coefficient (field), 0..1
   double diffuse_alpha_R = 0.0;          // directive lobe exponent; 0 = Lambertian
+  // k h: wavenumber at the radar frequency times the material's rms surface height
+  // (rms_roughness_m). The coherent (specular) reflection of a rough interface keeps the field
+  // factor exp(-2 (k h cos theta_i)^2) (Rayleigh roughness factor, Ament 1953; Beckmann &
+  // Spizzichino 1963 ch. 5): mm-rough brick at 77 GHz loses 45 dB of its face-on specular flash,
+  // a road seen at 2 deg grazing 0.05 dB.
+  double roughness_kh = 0.0;
+  double roughness_factor(double cos_incidence) const {
+    const double g = roughness_kh * cos_incidence;
+    return g == 0.0 ? 1.0 : std::exp(-2.0 * g * g);
+  }
   // Published backscatter law sigma0(grazing) of the material, when it applies at the radar
   // frequency: used instead of the Degli-Esposti term for the (quasi-)monostatic diffuse power.
   std::optional<materials::BackscatterLaw> backscatter;
@@ -49,7 +60,8 @@ std::vector<EmSurface> resolve_em_surfaces(const materials::MaterialLibrary& lib
 
 // Reflects field E travelling along unit d off a facet with unit normal n (n facing the
 // incoming ray: n.d < 0). Basis of materials/fresnel.h: s = unit(d x n), p = k x s for each
-// wave, so PEC is r_s = -1, r_p = +1 and E_r = 2 (n.E) n - E.
+// wave, so PEC is r_s = -1, r_p = +1 and E_r = 2 (n.E) n - E; times the surface's roughness_factor
+// (1 for a smooth surface).
 CVec3 reflect_field(const CVec3& E, const core::Vec3d& d, const core::Vec3d& n,
                     const EmSurface& surface, double cos_incidence);
 

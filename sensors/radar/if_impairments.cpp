@@ -1,6 +1,7 @@
 // Thermal noise and Tx->Rx leakage.
 #include "sensors/radar/if_impairments.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "sensors/radar/config_util.h"
@@ -26,6 +27,18 @@ void add_thermal_noise(std::complex<double>* x, int n, double power_w, uint64_t 
                        {frame, azimuth, rx, chirp, static_cast<uint64_t>(core::Purpose::kNoise)});
   const double amp = std::sqrt(power_w);
   for (int i = 0; i < n; ++i) x[i] += amp * rng.complex_normal();
+}
+
+int clip_to_full_scale(std::complex<double>* x, int n, double full_scale_dbw) {
+  const double a = std::sqrt(core::db_to_power(full_scale_dbw));
+  int clipped = 0;
+  for (int i = 0; i < n; ++i) {
+    const double re = x[i].real(), im = x[i].imag();
+    const double cre = std::clamp(re, -a, a), cim = std::clamp(im, -a, a);
+    clipped += (cre != re) + (cim != im);
+    x[i] = {cre, cim};
+  }
+  return clipped;
 }
 
 void LeakageConfig::check() const {

@@ -21,6 +21,13 @@ double thermal_noise_power_w(const WaveformConfig& w, double noise_figure_db);
 void add_thermal_noise(std::complex<double>* x, int n, double power_w, uint64_t seed,
                        uint64_t frame, uint32_t azimuth, uint32_t rx, uint32_t chirp);
 
+// Receiver saturation at the ADC (IF amplifier / converter full scale): each of I and Q clipped to
+// [-A, A], A = sqrt(10^(full_scale_dbw / 10)) (a complex tone of power A^2 just touches full scale
+// and reads A^2 W in its range bin). Clipping bounds the strongest bins near full scale and
+// spreads the excess into intermodulation products along range in that azimuth, as a saturating
+// receiver does. Returns the number of clipped components.
+int clip_to_full_scale(std::complex<double>* x, int n, double full_scale_dbw);
+
 // Tx->Rx leakage: `tone_count` paths evenly spread over delays [delay_s, delay_s + 2 spread_m / c]
 // (antenna/radome/housing coupling is not one point), total power P_t 10^(coupling_db/10).
 // With fading, each tone gets a circular complex Gaussian amplitude per (frame, azimuth) (the

@@ -98,6 +98,7 @@ RadarFrame process_scan(const RadarConfig& cfg,
           }
           add_thermal_noise(x.data(), n, noise_w, seed, frame_index, az, static_cast<uint32_t>(r),
                             static_cast<uint32_t>(c));
+          if (cfg.adc_saturates()) clip_to_full_scale(x.data(), n, cfg.adc_full_scale_dbw);
           if (options.keep_raw_if) {
             std::complex<float>* dst =
                 f.raw_if.data() + ((static_cast<std::size_t>(r) * az_count + a) * chirps + c) * n;

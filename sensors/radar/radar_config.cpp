@@ -47,6 +47,11 @@ void RadarConfig::check() const {
     throw InputError("", "/receiver_chain/system_loss_db", core::Json(system_loss_db).dump(),
                      "a loss in [0, 100) dB");
   }
+  if (!std::isnan(adc_full_scale_dbw) &&
+      !(adc_full_scale_dbw >= -250.0 && adc_full_scale_dbw <= 50.0)) {
+    throw InputError("", "/receiver_chain/adc_full_scale_dbw",
+                     core::Json(adc_full_scale_dbw).dump(), "a full scale in [-250, 50] dBW");
+  }
   at("/scan", [&] { scan.check(); });
   // All chirps of one azimuth step must fit in the step's dwell.
   const double busy_s = waveform.chirps_per_azimuth * waveform.chirp_time_s;
@@ -90,9 +95,10 @@ RadarConfig parse_radar_config(const core::JsonView& v) {
   if (c.receivers.empty()) rxs.fail("an empty list", "at least one receiver");
 
   const core::JsonView chain = v.child("receiver_chain");
-  detail::check_section_keys(chain, {"noise_figure_db", "system_loss_db"});
+  detail::check_section_keys(chain, {"noise_figure_db", "system_loss_db", "adc_full_scale_dbw"});
   c.noise_figure_db = chain.number("noise_figure_db");
   c.system_loss_db = chain.number_or("system_loss_db", 0.0);
+  if (chain.has("adc_full_scale_dbw")) c.adc_full_scale_dbw = chain.number("adc_full_scale_dbw");
 
   const std::string pol = v.string("polarisation");
   if (pol == "H") {

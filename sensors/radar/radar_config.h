@@ -3,6 +3,8 @@
 // leakage, synthesis, range processing, output stage, optional clutter floor.
 #pragma once
 
+#include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -37,6 +39,9 @@ struct RadarConfig {
   // Losses between the antenna ports and the ADC not in the path amplitudes (feeds, radome,
   // mixer conversion); process_scan scales every scene path by 10^(-L/20).
   double system_loss_db = 0.0;
+  // ADC full scale (clip_to_full_scale, dBW of a complex tone at full scale); NaN: no saturation.
+  double adc_full_scale_dbw = std::numeric_limits<double>::quiet_NaN();
+  bool adc_saturates() const { return std::isfinite(adc_full_scale_dbw); }
   Polarisation polarisation = Polarisation::kH;  // of Tx and every Rx
   ScanConfig scan;
   LeakageConfig leakage;

@@ -19,10 +19,12 @@ using core::Json;
 using core::Vec3d;
 
 // Navtech preset with test overrides: strong transmitter (SNR >> 40 dB, so thermal noise does not
-// bias the physics checks), no leakage ring, no empirical background floor, and the given scan.
+// bias the physics checks), a linear receiver (no ADC saturation: the physics checks read the
+// returns' true power), no leakage ring, no empirical background floor, and the given scan.
 inline RadarConfig navtech(const Json& extra) {
   Json o = Json::parse(R"({"transmitter": {"power_w": 1000.0}, "leakage": {"enabled": false},
-                                  "background_clutter": {"enabled": false}})");
+                           "receiver_chain": {"adc_full_scale_dbw": null},
+                           "background_clutter": {"enabled": false}})");
   o.merge_patch(extra);
   return load_radar_preset("navtech_cts350x", core::JsonView(o, "test"));
 }

@@ -58,6 +58,9 @@ Placed box(const Vec3f& lo, const Vec3f& hi) {
 struct SectorPower {
   std::vector<std::vector<double>> power;  // [sector][bin], W per unit P_t G_t G_r
   double bin_m = 0, sector_rad = 0, lambda_m = 0;
+  // The waveform's resolution bin c / (2 B_eff): the bins above are this over the FFT's zero
+  // padding (K / N), and a bin's range response spans ENBW resolution bins, not ENBW bins.
+  double resolution_bin_m = 0;
 };
 SectorPower sector_power(const World& world, double h, double el_lo_deg, double el_hi_deg,
                          int sectors, double sector_deg = 2.0, double step_deg = 0.1) {
@@ -83,6 +86,7 @@ SectorPower sector_power(const World& world, double h, double el_lo_deg, double 
   const RangeProcessor dsp(w, cfg.processing);
   SectorPower out;
   out.bin_m = dsp.range_bin_m();
+  out.resolution_bin_m = w.range_bin_m();
   out.sector_rad = sector;
   out.lambda_m = core::kSpeedOfLight_m_s / sbr.freq_hz;
   out.power.assign(sectors, std::vector<double>(dsp.range_bins(), 0.0));
@@ -118,7 +122,9 @@ TEST_CASE("flat asphalt renders the radar-equation clutter power of its sigma0 l
           "[radar][clutter]") {
   // Gain-free SBR paths of a large asphalt square seen from h = 4 m, range-processed like the
   // Navtech (same waveform, synthesis, Hann window). Expected bin power of a uniform clutter
-  // density rho(R) (W per metre of range): E[P_k] = rho(R_k) dR ENBW, ENBW = 1.5 bins (Hann);
+  // density rho(R) (W per metre of range): E[P_k] = rho(R_k) dR ENBW, ENBW = 1.5 bins (Hann) of
+  // the resolution dR = c / (2 B_eff) (zero padding samples the response finer, it does not
+  // narrow it: the Navtech's 1.5x padded FFT has bins of dR / 1.5);
   // the ground area between R and R + dR in an azimuth sector phi is R phi dR (flat ground,
   // slant range R), so with unit P_t G_t G_r: rho(R) = lambda^2 sigma0(psi) phi / ((4 pi)^3 R^3),
   // sin psi = h / R.
@@ -141,7 +147,7 @@ TEST_CASE("flat asphalt renders the radar-equation clutter power of its sigma0 l
       const double R = k * sp.bin_m;
       const double rho = lambda * lambda * law.sigma0(std::asin(h / R)) * sector /
                          (std::pow(4 * core::kPi, 3) * R * R * R);
-      expected += rho * sp.bin_m * 1.5;
+      expected += rho * sp.resolution_bin_m * 1.5;
     }
     expected /= 11;
     const double measured = mean_power(sp, kc - 5, kc + 5);
@@ -165,6 +171,10 @@ TEST_CASE("a wall leaves the ground behind it in shadow, at the receiver's therm
   // (grazing 5.7-2.9 deg). A 10 m x 3 m concrete wall 8 m ahead hides |az| < 32 deg behind it.
   Json o = sector(-50.0, 50.0, 51);
   o["leakage"] = {{"enabled", false}};
+  // A linear receiver: the wall's face-on return would saturate the preset's ADC, whose
+  // small-signal suppression lowers the noise of those azimuths (-1.2 dB here; [adc] tests the
+  // clipping); this test is of the shadow geometry against the thermal floor.
+  o["receiver_chain"] = {{"adc_full_scale_dbw", nullptr}};
   const RadarConfig cfg = load_radar_preset("navtech_cts350x", core::JsonView(o, "test"));
   REQUIRE_FALSE(cfg.background_clutter.enabled);  // the preset's default: no texture
   const double f_hz = cfg.waveform.f0_hz + 0.5 * cfg.waveform.bandwidth_hz;
@@ -299,4 +309,41 @@ TEST_CASE("a hedge attenuates the ground behind it by its extinction instead of 
   // its far side (none: the hedge's volume returns lie at 6-9 m).
   CHECK(measured_db == Approx(expected_db).margin(0.1));
   CHECK(measured_db < -2.0);  // attenuated, not blocked and not untouched
+}
+
+TEST_CASE("a rough interface keeps exp(-2 (k h cos theta)^2) of its specular field",
+          "[radar][clutter][roughness]") {
+  // Rayleigh roughness factor of the coherent reflection (Ament 1953): a Gaussian height
+  // distribution of rms h dephases the specular field by exp(-2 (k h cos theta_i)^2). The
+  // library's brick (h = 1 mm) at the Navtech's centre frequency: face-on -44.4 dB in power, at
+  // 88 deg incidence (2 deg grazing) -0.05 dB. Reference: the formula from the record's h and f,
+  // against reflect_field with and without the roughness (PEC and dielectric branches).
+  const double f_hz = navtech_centre_hz();
+  const auto& lib = standard();
+  const std::vector<EmSurface> surfaces = resolve_em_surfaces(lib, f_hz);
+  const EmSurface& brick = surfaces[*lib.find("brick")];
+  const double kh = 2 * core::kPi * f_hz / core::kSpeedOfLight_m_s * 0.001;
+  REQUIRE(lib.by_id(*lib.find("brick")).radar->rms_roughness_m == 0.001);
+  CHECK(brick.roughness_kh == Approx(kh).epsilon(1e-12));
+  EmSurface smooth = brick, rough_pec = brick;
+  smooth.roughness_kh = 0.0;
+  rough_pec.pec = true;
+  const Vec3d n(0, 0, 1);
+  for (double theta_deg : {0.0, 45.0, 88.0}) {
+    const double th = core::deg_to_rad(theta_deg);
+    const Vec3d d(std::sin(th), 0, -std::cos(th));
+    const CVec3 E = Vec3d(0, 1, 0).cast<std::complex<double>>();
+    const double want = std::exp(-2 * std::pow(kh * std::cos(th), 2));
+    const double got = reflect_field(E, d, n, brick, std::cos(th)).norm() /
+                       reflect_field(E, d, n, smooth, std::cos(th)).norm();
+    CHECK(got == Approx(want).epsilon(1e-12));
+    EmSurface smooth_pec = rough_pec;
+    smooth_pec.roughness_kh = 0.0;
+    CHECK(reflect_field(E, d, n, rough_pec, std::cos(th)).norm() /
+              reflect_field(E, d, n, smooth_pec, std::cos(th)).norm() ==
+          Approx(want).epsilon(1e-12));
+  }
+  CHECK(20 * std::log10(std::exp(-2 * kh * kh)) == Approx(-44.4).margin(0.1));  // 76.29 GHz
+  // Smooth records are untouched: metal and car paint have no roughness.
+  CHECK(surfaces[*lib.find("metal")].roughness_factor(1.0) == 1.0);
 }

@@ -10,6 +10,7 @@
 #include "sensors/radar/if_impairments.h"
 #include "sensors/radar/if_synthesis.h"
 #include "sensors/radar/presets.h"
+#include "sensors/radar/range_processing.h"
 #include "sim/core/rng.h"
 #include "sim/core/units.h"
 
@@ -139,4 +140,37 @@ TEST_CASE("leakage paths carry the coupled power near zero delay", "[radar][leak
   const auto f1 = leakage_paths(l, 0.01, 1, 0, 0, 0);
   const auto f2 = leakage_paths(l, 0.01, 1, 0, 1, 0);
   CHECK(f1[0].amplitude != f2[0].amplitude);  // fades per azimuth
+}
+
+TEST_CASE("ADC saturation: a tone far above full scale becomes a square wave", "[radar][adc]") {
+  // Hard-limited I and Q of a tone much stronger than full scale A are square waves of +-A whose
+  // fundamental has amplitude (4 / pi) A (Fourier series of a square wave): the tone's range bin
+  // then reads (4 / pi)^2 A^2, +2.10 dB over full scale, whatever the input power. At 60 dB over
+  // full scale the zero crossings take 1e-3 of a period, a fundamental error below 1e-5 dB; 0.02
+  // dB bounds the aliased harmonics' leakage through the Hann sidelobes. The third harmonic of a
+  // square wave is 1/3 of the fundamental: -9.54 dB, at three times the beat frequency.
+  const WaveformConfig w = load_radar_preset("navtech_cts350x").waveform;
+  ProcessingConfig pc;
+  const RangeProcessor dsp(w, pc);
+  // Bin 61 is coprime with N = 1152: no harmonic below the 1151st aliases onto the fundamental
+  // or the 3rd harmonic's bin (a bin dividing N would fold the 17th onto the fundamental).
+  const int n = w.samples, bin = 61;
+  const double fs_dbw = -100.0, a_fs = std::sqrt(std::pow(10.0, fs_dbw / 10.0));
+  std::vector<cd> x(n);
+  for (int i = 0; i < n; ++i) x[i] = 1000.0 * a_fs * std::polar(1.0, 2 * core::kPi * bin * i / n);
+  const int clipped = clip_to_full_scale(x.data(), n, fs_dbw);
+  CHECK(clipped > n);  // almost every I and Q sample clipped
+  std::vector<double> p(dsp.range_bins(), 0.0);
+  dsp.accumulate_power(x.data(), p.data());
+  const double fund_db = 10 * std::log10(p[bin]) - fs_dbw;
+  CHECK(fund_db == Approx(20 * std::log10(4 / core::kPi)).margin(0.02));
+  // The complex square-wave pair puts its 3rd harmonic at -3 x the beat (bin n - 3 bin), 1/3 of
+  // the fundamental's amplitude per component.
+  CHECK(10 * std::log10(p[n - 3 * bin] / p[bin]) == Approx(-9.542).margin(0.05));
+  // Below full scale nothing changes.
+  std::vector<cd> y(n), y0;
+  for (int i = 0; i < n; ++i) y[i] = 0.5 * a_fs * std::polar(1.0, 2 * core::kPi * bin * i / n);
+  y0 = y;
+  CHECK(clip_to_full_scale(y.data(), n, fs_dbw) == 0);
+  CHECK(y == y0);
 }
