@@ -3,13 +3,14 @@
 // simulated street is judged against the CHECK frames 6-9, so nothing passes by construction.
 // Reduced run (test time): one frame of scenes/examples/street.json, full 400 azimuths.
 //
-// Only the must-show items that hold are asserted here. Measured with the merged clutter /
-// antenna / streets branches (4-frame run: raysense render scenes/examples/street.json --sensor
-// radar --frames 4; raysense validate realism validation/data/radiate_fog_6_0 DIR
-// --fit-output-stage), still OUT and therefore not asserted: pixels above 200 (max grey 255),
-// azimuth-profile CV 0.15 (real 0.226-0.252), adjacent-column correlation 0.73 (0.511-0.523),
-// grain 1.65 x 5.35 bins (2.49-2.63 x 1.27-1.30), 3.9 % above 150 (0.003-0.007 %), 31 bright
-// blobs (14-16); validation/README.md has the whole table.
+// Only the must-show items that hold are asserted here. Measured after the receiver-saturation,
+// bandwidth and roughness changes (4-frame run: raysense render scenes/examples/street.json
+// --sensor radar --frames 4; raysense validate realism validation/data/radiate_fog_6_0 DIR
+// --fit-output-stage), held: background median and zeros, no pixel above 200 (max grey 158, real
+// 154-161). Still OUT and therefore not asserted: azimuth-profile CV 0.33 (real 0.226-0.252),
+// adjacent-column correlation 0.524 (0.511-0.523), grain 3.07 x 1.04 bins (2.49-2.63 x
+// 1.27-1.30), 0.16 % above 150 (0.003-0.007 %), 35 bright blobs (14-16); validation/README.md
+// has the whole table.
 #include <catch2/catch.hpp>
 
 #include <unistd.h>
@@ -69,4 +70,10 @@ TEST_CASE("example street vs RADIATE check frames 6-9 after an output-stage fit 
   INFO("background zeros sim " << zeros.sim.mean << " %");
   CHECK(zeros.sim.mean >= 0.5);
   CHECK(zeros.sim.mean <= 8.0);
+  // Must show: no pixel above 200 in a typical street. The receiver's ADC full scale
+  // (calibrated on frames 1-5's strongest returns) bounds the strongest bins at about +2 dB over
+  // full scale (a clipped tone's square-wave fundamental), whatever the scene.
+  const auto& max_grey = row(r, "max_grey");
+  INFO("max grey sim " << max_grey.sim.max << ", real " << max_grey.real.max);
+  CHECK(max_grey.sim.max <= 200.0);
 }
