@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <tuple>
 #include <vector>
 
 #include "test_cli_common.h"
@@ -76,18 +77,29 @@ TEST_CASE("render writes a RADIATE-style folder, deterministically", "[cli][rend
   CHECK(polar.type() == CV_8UC1);
   // The trihedrals against the radar equation: P_r = P_t G^2 lambda^2 sigma / ((4 pi)^3 R^4) with
   // the preset's P_t = 10 dBm, G ~ 40 dBi (1.8 x 1.8 deg), lambda = 3.9 mm and sigma =
-  // 12 pi a^4 / lambda^2 = 43 dBsm (a = 0.3 m) gives about -22 dBW at 12 m and -32 dBW at 22 m:
-  // 90-120 dB above the output stage's 0-level (-148.85 dBW at 3.16 levels/dB), so both must
-  // clip at 255 in their range bin (R / 0.1736 m: 69 and 127) on their column, far above the
-  // background.
+  // 12 pi a^4 / lambda^2 = 43 dBsm (a = 0.3 m) gives about -22 dBW at 12 m and -32 dBW at 22 m,
+  // 70-80 dB over the preset's ADC full scale (-102 dBW): both saturate the receiver, and a clipped
+  // tone's bin reads its square-wave fundamental, (4 / pi)^2 A^2 = full scale + 2.10 dB
+  // (sensors/radar/if_impairments.h). Through the output stage (3.16 levels/dB, 0-level
+  // -148.85 dBW, range gain -0.69 dB at 12 m and +0.60 dB at 22 m from the preset's table) that is
+  // 152.5 and 156.6 levels in their range bin (R / 0.1736 m: 69 and 127) on their column, far
+  // above the background. Tolerance: -3 levels (-1 dB) for the Hann scalloping of a target
+  // between bins (<= 0.6 dB at the 1.5x zero-padded FFT) and the noise riding on the clipped
+  // samples, +1 level for rounding.
   auto peak_near = [&](int col, double range_m) {
     const int bin = int(std::lround(range_m / 0.173611));
     double hi = 0;
     for (int r = bin - 2; r <= bin + 2; ++r) hi = std::max(hi, double(polar.at<uint8_t>(r, col)));
     return hi;
   };
-  CHECK(peak_near(39, 12.0) == 255);
-  CHECK(peak_near(1, 22.0) == 255);
+  const double clipped_db = -102.0 + 20 * std::log10(4 / M_PI) + 148.85;
+  for (const auto& [col, range_m, gain_db] : {std::tuple<int, double, double>{39, 12.0, -0.69},
+                                              std::tuple<int, double, double>{1, 22.0, 0.60}}) {
+    const double want = 3.16 * (clipped_db + gain_db);
+    INFO("column " << col << ": peak " << peak_near(col, range_m) << ", saturated level " << want);
+    CHECK(peak_near(col, range_m) >= want - 3.0);
+    CHECK(peak_near(col, range_m) <= want + 1.0);
+  }
   std::vector<uint8_t> background;
   for (int r = 0; r < polar.rows; ++r)
     for (int c = 0; c < polar.cols; ++c)

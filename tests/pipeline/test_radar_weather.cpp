@@ -31,6 +31,9 @@ core::Json scene_doc(const core::Json& environment) {
                        {"preset", "navtech_cts350x"},
                        {"overrides",
                         {{"transmitter", {{"power_w", 1000.0}}},
+                         // A linear receiver: the 1 kW trihedral would saturate the preset's
+                         // ADC and hide the attenuation under the clipped full scale.
+                         {"receiver_chain", {{"adc_full_scale_dbw", nullptr}}},
                          {"leakage", {{"enabled", false}}},
                          {"background_clutter", {{"enabled", false}}},
                          {"scan",
