@@ -73,6 +73,15 @@ TEST_CASE("overrides merge onto a preset and stay strict", "[radar][preset]") {
   CHECK(c.scan.rotation_rate_hz == 2.0);
   CHECK(c.system_loss_db == 3.0);  // untouched keys keep the preset's values
   CHECK(c.resolved["receiver_chain"]["noise_figure_db"] == 8);
+  // The ADC full scale: the preset's, removed by a null (a linear receiver), bounded.
+  CHECK(c.adc_full_scale_dbw == -102.0);
+  const auto linear = core::Json::parse(R"({"receiver_chain": {"adc_full_scale_dbw": null}})");
+  CHECK_FALSE(
+      load_radar_preset("navtech_cts350x", core::JsonView(linear, "ov.json")).adc_saturates());
+  const auto loud = core::Json::parse(R"({"receiver_chain": {"adc_full_scale_dbw": 90}})");
+  CHECK_THROWS_WITH(
+      load_radar_preset("navtech_cts350x", core::JsonView(loud, "ov.json")),
+      Catch::Contains("/receiver_chain/adc_full_scale_dbw") && Catch::Contains("[-250, 50] dBW"));
 
   const auto typo = core::Json::parse(R"({"receiver_chain": {"noise_figure": 8}})");
   try {
