@@ -44,7 +44,8 @@ std::string read_text(const std::string& path) {
 }
 // What f prints on stderr (fd 2 redirected to a file while it runs).
 std::string captured_stderr(const std::function<void()>& f) {
-  const std::string path = fresh_dir("stderr") + "/err.txt";
+  // Per process: CTest runs the cases that capture stderr at the same time.
+  const std::string path = fresh_dir("stderr_" + std::to_string(::getpid())) + "/err.txt";
   std::fflush(stderr);
   const int saved = ::dup(2);
   std::FILE* file = std::fopen(path.c_str(), "w");
@@ -332,7 +333,8 @@ TEST_CASE("LWIR frame stack written and read back", "[lwir][formats]") {
     f.counts[a] = cv::Mat(4, 6, CV_16U, cv::Scalar(1000 * (a + 1)));
     f.radiance[a] = cv::Mat(4, 6, CV_32F, cv::Scalar(2.5f + a));
   }
-  f.stokes = raysense::core::stokes_from_polarisers(f.radiance[0], f.radiance[1], f.radiance[2], f.radiance[3]);
+  f.stokes = raysense::core::stokes_from_polarisers(f.radiance[0], f.radiance[1], f.radiance[2],
+                                                    f.radiance[3]);
   f.preview_I = cv::Mat(4, 6, CV_8U, cv::Scalar(7));
   write_lwir_frame(d, 3, f);
   CHECK(list_lwir_frames(d) == std::vector<int>{3});

@@ -109,15 +109,21 @@ TEST_CASE("RADIO vs physics stays within its bound, and a broken slope or resolu
   const RadioCheckRow& row = ok.rows[0];
   INFO("fitted MSAD " << row.msad_radio << ", SSIM " << row.ssim_radio << ", identity MSAD "
                       << row.msad_identity);
-  // Bounds, set from this deterministic render set (seeded noise; fitted: MSAD 24.6 grey,
-  // object error +4.0 dB; the unchanged source: MSAD 24.3) with room for physics changes of a
-  // few per cent, and below what the broken rules give:
-  //  - MSAD (whole crop, thesis ch. 5): < 26 grey. Mostly the two renders' independent noise
+  // Bounds, set from this deterministic render set (seeded noise; measured 2026-12-21 with the
+  // roughness factor and the pair cut: fitted MSAD 15.06 grey, object error +1.78 dB; the
+  // unchanged source: MSAD 14.65; flipped slope +3.44 dB; degrees as radians MSAD 19.5), halfway
+  // between what the fitted rule and the broken rules give, so a physics change of a few per
+  // cent moves neither across:
+  //  - MSAD (whole crop, thesis ch. 5): < 17 grey. Mostly the two renders' independent noise
   //    and the floor return rising with range, which RADIO cannot follow.
   //  - object mean error (RADIO's mean grey above threshold in the window minus physics'):
-  //    within +-5.5 dB (the thresholded mean is biased by the attenuation moving pixels across
-  //    the threshold, hence +4 dB even for the fitted slope).
-  constexpr double kMsadBound = 26.0, kObjectErrorBoundDb = 5.5;
+  //    within +-2.6 dB (the thresholded mean is biased by the attenuation moving pixels across
+  //    the threshold, hence +1.8 dB even for the fitted slope; flipping the slope adds twice
+  //    the fitted attenuation over 3.8 -> 6.3 m, 1.7 dB).
+  // (Until 2026-12-21 this case never ran in CTest: a ';' in its name split it into two
+  // entries that matched nothing; its old bounds, 26 grey and 5.5 dB, were from renders before
+  // the sinc antenna, the clutter and the roughness changes.)
+  constexpr double kMsadBound = 17.0, kObjectErrorBoundDb = 2.6;
   CHECK(row.msad_radio < kMsadBound);
   CHECK(std::abs(row.object_error_db) < kObjectErrorBoundDb);
 
