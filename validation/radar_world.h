@@ -33,11 +33,42 @@ inline Placed trihedral_facing(float a, const Vec3d& apex, const Vec3d& sensor) 
   return p;
 }
 
+// Thin square plate of side a at `centre`, its lit face toward a sensor at the origin.
+inline Placed plate_facing(float a, const Vec3d& centre) {
+  Placed p{plate(a, a), {}};
+  p.pose.position_m = centre;
+  p.pose.orientation = core::Quatd::FromTwoVectors(Vec3d::UnitX(), -centre.normalized());
+  return p;
+}
+
 struct World {
   std::vector<Placed> objects;
   std::vector<uint32_t> materials;                              // per object (single part)
   std::vector<EmSurface> surfaces = std::vector<EmSurface>(1);  // 0: PEC
 };
+
+// A rough dielectric ground (eps_r 5 - 0.5j, diffuse S 0.4: diffuse scatterers and the
+// image-method multipath) as a horizontal size_x_m x size_y_m plate centred at (centre_x_m, 0,
+// z_m), added as the world's last object with its own surface; every earlier object keeps
+// surface 0 (PEC). Returns the matching ground plane.
+inline GroundPlane add_rough_ground(World& w, float size_x_m, float size_y_m, double centre_x_m,
+                                    double z_m) {
+  w.objects.push_back({plate(size_x_m, size_y_m), {}});
+  w.objects.back().pose.orientation = core::Quatd::FromTwoVectors(Vec3d::UnitX(), Vec3d::UnitZ());
+  w.objects.back().pose.position_m = Vec3d(centre_x_m, 0, z_m);
+  EmSurface rough;
+  rough.pec = false;
+  rough.eps_r = {5.0, -0.5};
+  rough.diffuse_S = 0.4;
+  w.surfaces.push_back(rough);
+  w.materials.resize(w.objects.size() - 1, 0u);
+  w.materials.push_back(uint32_t(w.surfaces.size() - 1));
+  GroundPlane g;
+  g.z_m = z_m;
+  g.object_id = uint32_t(w.objects.size() - 1);
+  g.surface = rough;
+  return g;
+}
 
 // Builds the radar's view of the world (trace scene, surfaces, poses) and hands it to `use`
 // while the trace scene is alive.

@@ -31,14 +31,6 @@ Vec3d at_az_el(double range_m, double az_deg, double el_deg) {
   return range_m * Vec3d(std::cos(el) * std::cos(az), -std::cos(el) * std::sin(az), std::sin(el));
 }
 
-// Thin square plate of side a at `centre`, its lit face toward the sensor at the origin.
-Placed plate_facing(float a, const Vec3d& centre) {
-  Placed p{testing::plate(a, a), {}};
-  p.pose.position_m = centre;
-  p.pose.orientation = core::Quatd::FromTwoVectors(Vec3d::UnitX(), -centre.normalized());
-  return p;
-}
-
 struct Comparison {
   std::size_t paths = 0, steps_with_paths = 0;
   double worst_ratio = 0;  // max over (step, rx) of max_n |fused - direct| / (1e-9 sum |a_p|)
@@ -134,19 +126,7 @@ TEST_CASE("fused gain weighting of scene_if matches scene_paths through the dire
     w.objects.push_back(trihedral_facing(0.1f, at_az_el(40, -1.1, 1.3), Vec3d::Zero()));
     w.objects.push_back(plate_facing(0.3f, at_az_el(32, -2.0, -0.5)));
     // Rough dielectric ground 1.5 m below (diffuse scatterers and the image-method multipath).
-    w.objects.push_back({testing::plate(30, 20), {}});
-    w.objects.back().pose.orientation = core::Quatd::FromTwoVectors(Vec3d::UnitX(), Vec3d::UnitZ());
-    w.objects.back().pose.position_m = Vec3d(45, 0, -1.5);
-    w.materials = {0, 0, 0, 1};
-    EmSurface rough;
-    rough.pec = false;
-    rough.eps_r = {5.0, -0.5};
-    rough.diffuse_S = 0.4;
-    w.surfaces.push_back(rough);
-    GroundPlane g;
-    g.z_m = -1.5;
-    g.object_id = 3;
-    g.surface = rough;
+    const GroundPlane g = add_rough_ground(w, 30, 20, 45, -1.5);
     TracingConfig tr;
     tr.ray_step_az_deg = tr.ray_step_el_deg = 0.05;
     tr.diffuse_cell_m = 0.5;

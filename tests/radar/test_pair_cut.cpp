@@ -30,13 +30,6 @@ Vec3d at_az(double range_m, double az_deg, double z_m) {
   return Vec3d(range_m * std::cos(az), -range_m * std::sin(az), z_m);
 }
 
-Placed plate_facing(float a, const Vec3d& centre) {
-  Placed p{testing::plate(a, a), {}};
-  p.pose.position_m = centre;
-  p.pose.orientation = core::Quatd::FromTwoVectors(Vec3d::UnitX(), -centre.normalized());
-  return p;
-}
-
 }  // namespace
 
 TEST_CASE("the pair cut changes the scene signal only far below the thermal noise",
@@ -63,19 +56,7 @@ TEST_CASE("the pair cut changes the scene signal only far below the thermal nois
   w.objects.push_back(trihedral_facing(0.1f, at_az(25, 0.45, 0), Vec3d::Zero()));
   w.objects.push_back(trihedral_facing(0.05f, at_az(42, -7.0, 0), Vec3d::Zero()));
   w.objects.push_back(plate_facing(0.3f, at_az(33, 9.0, 0.2)));
-  w.objects.push_back({testing::plate(60, 60), {}});
-  w.objects.back().pose.orientation = core::Quatd::FromTwoVectors(Vec3d::UnitX(), Vec3d::UnitZ());
-  w.objects.back().pose.position_m = Vec3d(35, 0, -1.8);
-  w.materials = {0, 0, 0, 1};
-  EmSurface rough;
-  rough.pec = false;
-  rough.eps_r = {5.0, -0.5};
-  rough.diffuse_S = 0.4;
-  w.surfaces.push_back(rough);
-  GroundPlane g;
-  g.z_m = -1.8;
-  g.object_id = 3;
-  g.surface = rough;
+  const GroundPlane g = add_rough_ground(w, 60, 60, 35, -1.8);
   TracingConfig cut;
   cut.ray_step_az_deg = cut.ray_step_el_deg = 0.1;
   cut.diffuse_cell_m = 0.25;
