@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "sim/core/error.h"
+
 namespace raysense::validation {
 
 namespace {
@@ -32,11 +34,20 @@ std::string range_text(const MetricSpread& s) {
 }  // namespace
 
 CheckReport check_realism(const std::string& real_dir, const std::string& sim_dir,
-                          FrameRange real_frames) {
+                          FrameRange real_frames, std::optional<FrameRange> fit_frames) {
+  if (fit_frames && fit_frames->first <= real_frames.last &&
+      real_frames.first <= fit_frames->last) {
+    throw InputError("", "--realism-frames",
+                     std::to_string(real_frames.first) + "-" + std::to_string(real_frames.last),
+                     "frames outside the output-stage fit's " + std::to_string(fit_frames->first) +
+                         "-" + std::to_string(fit_frames->last));
+  }
   RealismRequest req;
   req.real_dir = real_dir;
   req.sim_dir = sim_dir;
   req.real_frames = real_frames;
+  req.fit_output_stage = fit_frames.has_value();
+  if (fit_frames) req.fit_frames = *fit_frames;
   const RealismReport rep = realism_report(req);
 
   CheckReport out;
@@ -49,8 +60,15 @@ CheckReport check_realism(const std::string& real_dir, const std::string& sim_di
       sim_dir + " (" + std::to_string(rep.sim.frames.size()) + " frames) against real frames " +
       std::to_string(real_frames.first) + "-" + std::to_string(real_frames.last) + " of " +
       real_dir +
-      ". Those real frames were not used to calibrate anything (the output stage is fitted on "
-      "frames 1-5), so no row passes by construction. A structure metric holds when the "
+      (fit_frames ? ", after fitting the simulated run's output stage (offset and scale) on real "
+                    "frames " +
+                        std::to_string(fit_frames->first) + "-" + std::to_string(fit_frames->last) +
+                        " (fitted " + std::to_string(rep.fit->scale_per_db) + " grey/dB, " +
+                        std::to_string(rep.fit->offset_dbw) +
+                        " dBW). The compared frames calibrate nothing, so no row passes by "
+                        "construction"
+                  : " with the run's own output stage (no fit)") +
+      ". A structure metric holds when the "
       "simulated mean lies within the real frames' [min, max] (reference = the middle, "
       "tolerance = half the spread; +-30 % of a single real frame); issue 11's further limits: "
       "background median within +-4 grey of the real one, background zeros 0.5-8 %, no pixel "

@@ -5,6 +5,7 @@
 // so it is not in all_checks(): `raysense validate --realism-real DIR --realism-sim DIR` adds it.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "validation/check.h"
@@ -12,13 +13,16 @@
 
 namespace raysense::validation {
 
-// Compares the simulated sequence with the real frames `real_frames` (default 6-9: the frames
-// the output stage was not calibrated on). Rows: every structure metric of issue 11's table
-// within the real frames' [min, max] (reference = middle, tolerance = half the spread; a single
-// real frame gives +-30 %), background median within +-4 grey of the real one, zeros 0.5-8 %,
-// no pixel above 200, shadow (dark-sector) median at most 18. InputError naming the folder if
-// one is not a RADIATE sequence.
+// Compares the simulated sequence with the real frames `real_frames` (default 6-9) after fitting
+// the simulated run's output stage (offset and scale, validation/output_stage_fit.h) on the real
+// frames `fit_frames` (default 1-5; nullopt: the run's own stage, e.g. for a real folder as
+// "simulated"); InputError at --realism-frames if the two sets overlap. Rows: every structure
+// metric of issue 11's table within the real frames' [min, max] (reference = middle, tolerance =
+// half the spread; a single real frame gives +-30 %), background median within +-4 grey of the real
+// one, zeros 0.5-8 %, no pixel above 200, shadow (dark-sector) median at most 18. InputError naming
+// the folder if one is not a RADIATE sequence.
 CheckReport check_realism(const std::string& real_dir, const std::string& sim_dir,
-                          FrameRange real_frames = {6, 9});
+                          FrameRange real_frames = {6, 9},
+                          std::optional<FrameRange> fit_frames = FrameRange{1, 5});
 
 }  // namespace raysense::validation
