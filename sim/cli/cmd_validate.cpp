@@ -66,6 +66,9 @@ void run_validate(const ValidateArgs& a) {
       throw InputError("", "--realism-sim", "nothing",
                        "a simulated RADIATE folder with --realism-real");
     realism_frames = validation::parse_frame_range(a.realism_frames, "--realism-frames");
+    if (realism_frames.first <= 5)
+      throw InputError("", "--realism-frames", a.realism_frames,
+                       "frames after 5 (frames 1-5 calibrate the output stage)");
     validation::load_polar_sequence(a.realism_real, realism_frames, "--realism-frames");
     validation::load_polar_sequence(a.realism_sim, std::nullopt, "");
   }

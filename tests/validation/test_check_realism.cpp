@@ -9,10 +9,12 @@
 #include <filesystem>
 #include <string>
 
+#include "sim/core/error.h"
 #include "sim/core/image_io.h"
 #include "validation/check_realism.h"
 
 using namespace raysense;
+using raysense::InputError;
 namespace fs = std::filesystem;
 
 namespace {
@@ -28,7 +30,7 @@ TEST_CASE("realism rows: real frames pass against themselves, a 30-grey offset f
           "[validation][realism]") {
   const std::string real = std::string(RAYSENSE_SOURCE_DIR) + "/validation/data/radiate_fog_6_0";
   // Frames 1-9 as the simulated sequence and as the real spread: every mean lies in [min, max].
-  const validation::CheckReport self = validation::check_realism(real, real, {1, 9});
+  const validation::CheckReport self = validation::check_realism(real, real, {1, 9}, std::nullopt);
   for (const auto& r : self.rows) {
     INFO(r.name << ": " << r.value << " vs " << r.reference << " " << r.unit);
     CHECK(r.pass);
@@ -49,11 +51,14 @@ TEST_CASE("realism rows: real frames pass against themselves, a 30-grey offset f
     img += cv::Scalar(30);  // saturates at 255
     core::write_png(e.path().string(), img);
   }
-  const validation::CheckReport bright = validation::check_realism(real, dir.string(), {6, 9});
+  const validation::CheckReport bright =
+      validation::check_realism(real, dir.string(), {6, 9}, std::nullopt);
   fs::remove_all(dir);
   CHECK_FALSE(bright.pass());
   CHECK_FALSE(row(bright, "background median").pass);
   CHECK(row(bright, "background median").value ==
         Approx(row(self, "background median").value + 30).margin(1.0));
   CHECK_FALSE(row(bright, "background zeros").pass);  // no zeros left
+  // The compared frames may not be the output-stage fit's calibration frames.
+  CHECK_THROWS_AS(validation::check_realism(real, real, {4, 9}), InputError);
 }
