@@ -168,14 +168,11 @@ TubeGrid RadarSensor::tube_grid(int k0, int k1, bool whole_ring) const {
   return grid;
 }
 
-void RadarSensor::for_each_sector(RadarSceneView& view, const core::Pose& sensor_pose,
-                                  uint64_t seed, uint64_t frame_index, RadarRenderStats* stats,
-                                  trace::RayLog* ray_log, const SectorFn& use) const {
+int RadarSensor::motion_sector_count(bool dynamic) const {
   const ScanConfig& scan = config_.scan;
   const int n_steps = scan.azimuth_count;
-  if (!view.trace) return;
   // A static scene needs one trace; a moving one is traced per sector at the sector's time.
-  int sectors = view.set_time ? std::min(tracing_.motion_sectors, n_steps) : 1;
+  int sectors = dynamic ? std::min(tracing_.motion_sectors, n_steps) : 1;
   if (sectors > 1 && !scan.full_rotation) {
     // Each sector is traced with the launch extent as margins on both sides: sectors at least
     // twice the extent wide keep a sector scan's trace within twice the swept sector (8 sectors
@@ -184,6 +181,35 @@ void RadarSensor::for_each_sector(RadarSceneView& view, const core::Pose& sensor
     const double swept = std::abs(deg_to_rad(scan.azimuth_step_deg())) * n_steps;
     sectors = std::min(sectors, std::max(1, int(swept / (2 * (ext.az_max_rad - ext.az_min_rad)))));
   }
+  return sectors;
+}
+
+std::pair<int, int> RadarSensor::sector_steps(int s, int sectors) const {
+  const int64_t n_steps = config_.scan.azimuth_count;
+  return {int(int64_t(s) * n_steps / sectors), int(int64_t(s + 1) * n_steps / sectors)};
+}
+
+double RadarSensor::sector_time_s(uint64_t frame_index, int k0, int k1) const {
+  const ScanConfig& scan = config_.scan;
+  return 0.5 * (scan.acquisition_time_s(frame_index, k0) +
+                scan.acquisition_time_s(frame_index, k1 - 1) + scan.azimuth_time_s());
+}
+
+double RadarSensor::trace_time_s(bool dynamic, uint64_t frame_index, int step) const {
+  const int sectors = motion_sector_count(dynamic);
+  for (int s = 0; s < sectors; ++s) {
+    const auto [k0, k1] = sector_steps(s, sectors);
+    if (step >= k0 && step < k1) return sector_time_s(frame_index, k0, k1);
+  }
+  return sector_time_s(frame_index, 0, config_.scan.azimuth_count);  // step outside the scan
+}
+
+void RadarSensor::for_each_sector(RadarSceneView& view, const core::Pose& sensor_pose,
+                                  uint64_t seed, uint64_t frame_index, RadarRenderStats* stats,
+                                  trace::RayLog* ray_log, const SectorFn& use) const {
+  const ScanConfig& scan = config_.scan;
+  if (!view.trace) return;
+  const int sectors = motion_sector_count(bool(view.set_time));
   SbrConfig sbr = sbr_config(sensor_pose, seed);
   sbr.ground = view.ground;
   // The path list (~90 MB for the street) from a pool shared by scans, its capacity kept: no
@@ -203,15 +229,12 @@ void RadarSensor::for_each_sector(RadarSceneView& view, const core::Pose& sensor
     }
   } give_back{ts.paths};
   for (int s = 0; s < sectors; ++s) {
-    ts.k0 = int(int64_t(s) * n_steps / sectors);
-    ts.k1 = int(int64_t(s + 1) * n_steps / sectors);
+    std::tie(ts.k0, ts.k1) = sector_steps(s, sectors);
     if (ts.k0 >= ts.k1) continue;
     ts.ring = scan.full_rotation && sectors == 1;
     const auto t0 = Clock::now();
     if (view.set_time) {
-      const double t_mid =
-          0.5 * (scan.acquisition_time_s(frame_index, ts.k0) +
-                 scan.acquisition_time_s(frame_index, ts.k1 - 1) + scan.azimuth_time_s());
+      const double t_mid = sector_time_s(frame_index, ts.k0, ts.k1);
       view.set_time(t_mid, view);
       if (view.sensor_pose_at) sbr.sensor_pose = view.sensor_pose_at(t_mid);
     }

@@ -111,6 +111,14 @@ class RadarSensor {
                     uint64_t frame_index, const RadarRenderOptions& options = {},
                     RadarRenderStats* stats = nullptr) const;
 
+  // A moving scene (`dynamic`: the view has set_time) is traced in this many motion sectors,
+  // each with the scene at the sector's mid-acquisition time; a static one in one trace.
+  int motion_sector_count(bool dynamic) const;
+  // Time (s) at which scan step `step` of frame `frame_index` is traced: its motion sector's
+  // mid-acquisition time. The image shows a moving object where it was at this time, so labels
+  // place each object at the trace time of the step its centre lies in.
+  double trace_time_s(bool dynamic, uint64_t frame_index, int step) const;
+
  private:
   // One traced motion sector: steps [k0, k1) and their paths sorted by launch azimuth.
   struct TracedSector {
@@ -119,6 +127,9 @@ class RadarSensor {
     std::vector<ScatterPath> paths;
   };
   using SectorFn = std::function<void(const TracedSector&, const SbrConfig&)>;
+  // Steps [k0, k1) of sector s of `sectors`, and the time the sector is traced at.
+  std::pair<int, int> sector_steps(int s, int sectors) const;
+  double sector_time_s(uint64_t frame_index, int k0, int k1) const;
   // Traces every motion sector (moving the scene to its time) and hands it to `use`.
   void for_each_sector(RadarSceneView& view, const core::Pose& sensor_pose, uint64_t seed,
                        uint64_t frame_index, RadarRenderStats* stats, trace::RayLog* ray_log,

@@ -1,6 +1,7 @@
 // Scan geometry and timing.
 #include "sensors/radar/scan.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "sensors/radar/config_util.h"
@@ -22,6 +23,17 @@ double ScanConfig::azimuth_deg(int step) const {
 }
 
 double ScanConfig::azimuth_rad(int step) const { return core::deg_to_rad(azimuth_deg(step)); }
+
+int ScanConfig::nearest_step(double az_deg) const {
+  const double step_deg = azimuth_step_deg();
+  if (step_deg == 0.0) return 0;
+  const double k = std::round((az_deg - start_az_deg) / step_deg);
+  if (full_rotation) {
+    const long n = azimuth_count, m = long(k) % n;
+    return int(m < 0 ? m + n : m);
+  }
+  return int(std::clamp(k, 0.0, double(azimuth_count - 1)));
+}
 
 double ScanConfig::azimuth_time_s() const {
   if (full_rotation) return 1.0 / (rotation_rate_hz * azimuth_count);

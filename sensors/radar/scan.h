@@ -22,6 +22,8 @@ struct ScanConfig {
   double azimuth_step_deg() const;
   double azimuth_deg(int step) const;  // in [0, 360) for a full scan
   double azimuth_rad(int step) const;
+  // The step whose azimuth is nearest to az_deg (a sector's end step beyond its ends).
+  int nearest_step(double az_deg) const;
   double azimuth_time_s() const;  // dwell of one azimuth step
   double scan_period_s() const;   // one scan (frame) including flyback
   // Start of the acquisition of step `step` in frame `frame` (frames back to back from t = 0).

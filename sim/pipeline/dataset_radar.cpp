@@ -51,6 +51,7 @@ RenderedScan render_radar_scan(const scenes::Scene& scene, uint64_t seed, uint64
   s.config = make_radar_sensor(scene, 0).config();
   s.t_mid_s = r.time_s + 0.5 * r.period_s;
   s.sensor_pose = r.sensor_pose;
+  s.labels = std::move(r.labels);
   s.frame = std::move(r.frame);
   return s;
 }

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "recognition/polar_cartesian.h"
+#include "recognition/radiate_io.h"
 #include "scenes/scene.h"
 #include "sensors/radar/radar_frame.h"
 #include "sensors/radar/radar_sensor.h"
@@ -37,6 +38,8 @@ struct RenderedScan {
   radar::RadarConfig config;  // as rendered (preset + overrides)
   core::Pose sensor_pose;
   double t_mid_s = 0;
+  // Body labels where the scan shows each object (radiate_labels_as_traced).
+  std::vector<recognition::RadiateLabel> labels;
 };
 RenderedScan render_radar_scan(const scenes::Scene& scene, uint64_t seed, uint64_t scan_index);
 

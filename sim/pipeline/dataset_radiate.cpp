@@ -120,8 +120,8 @@ class RadiateKind : public DatasetKind {
     const int background_grey = rec::background_median_grey(cartesian);
     Json labels = Json::array();
     int hidden = 0;
-    for (const auto& l : radiate_labels(scene.ground_truth(s.t_mid_s), s.sensor_pose,
-                                        label_box_ == "body" ? nullptr : &psf_)) {
+    for (rec::RadiateLabel l : s.labels) {
+      if (label_box_ != "body") l = radar_footprint_label(l, psf_);
       const auto box = rec::radiate_box(l, layout.cartesian);
       const double contrast =
           box ? rec::box_contrast_grey(cartesian, rec::radiate_to_pixel_box(*box), background_grey)

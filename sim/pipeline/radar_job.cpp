@@ -3,11 +3,13 @@
 
 #include <chrono>
 #include <cmath>
+#include <map>
 
 #include "recognition/frame_files.h"
 #include "sim/core/atomic_file.h"
 #include "sim/core/error.h"
 #include "sim/core/progress.h"
+#include "sim/core/units.h"
 #include "sim/pipeline/output_folder.h"
 #include "sim/pipeline/radar_products.h"
 #include "sim/pipeline/radar_scene_view.h"
@@ -37,6 +39,38 @@ std::vector<rec::RadiateLabel> radiate_labels(const std::vector<scenes::GroundTr
     rec::RadiateLabel l{g.name,         g.class_label, {local.x(), local.y()},
                         g.bev.length_m, g.bev.width_m, g.bev.angle_rad - sensor_yaw};
     out.push_back(footprint ? radar_footprint_label(l, *footprint) : l);
+  }
+  return out;
+}
+
+std::vector<rec::RadiateLabel> radiate_labels_as_traced(const scenes::Scene& scene,
+                                                        std::size_t sensor_index,
+                                                        const radar::RadarSensor& sensor,
+                                                        bool dynamic, uint64_t frame_index) {
+  const radar::ScanConfig& scan = sensor.config().scan;
+  const double t_mid = sensor.trace_time_s(false, frame_index, 0);    // the whole scan's mid-time
+  std::map<double, std::vector<scenes::GroundTruthObject>> truth_at;  // one per sector time
+  auto truth = [&](double t) -> const std::vector<scenes::GroundTruthObject>& {
+    auto it = truth_at.find(t);
+    if (it == truth_at.end()) it = truth_at.emplace(t, scene.ground_truth(t)).first;
+    return it->second;
+  };
+  std::vector<rec::RadiateLabel> out;
+  for (std::size_t i = 0; i < truth(t_mid).size(); ++i) {
+    // The object's step fixes the time, the time moves the object: two passes settle it
+    // except within one sector-time's motion of a sector edge, where either side is right.
+    double t = t_mid;
+    for (int pass = 0; pass < 2; ++pass) {
+      const core::Pose pose = scene.sensor_pose_at(sensor_index, t);
+      const core::Vec2d c = truth(t)[i].bev.centre_xy_m;
+      const core::Vec3d local = pose.to_local(core::Vec3d(c.x(), c.y(), pose.position_m.z()));
+      // Scan azimuth: clockwise from the sensor's +x seen from above (scan.h).
+      const double az_deg = core::rad_to_deg(std::atan2(-local.y(), local.x()));
+      const double t_next = sensor.trace_time_s(dynamic, frame_index, scan.nearest_step(az_deg));
+      if (t_next == t) break;
+      t = t_next;
+    }
+    out.push_back(radiate_labels({truth(t)[i]}, scene.sensor_pose_at(sensor_index, t)).at(0));
   }
   return out;
 }
@@ -108,8 +142,9 @@ RadarJobResult run_radar_job(const scenes::Scene& scene, std::size_t sensor_inde
     const uint64_t frame_index = uint64_t(std::llround(t0 / period_s));
     const radar::RadarFrame frame =
         sensor.render(binding.view(), pose, seed, frame_index, ro, &result.stats);
-    const int n =
-        radiate.add_frame(frame.polar_u8[0], t0, radiate_labels(scene.ground_truth(t_mid), pose));
+    const int n = radiate.add_frame(
+        frame.polar_u8[0], t0,
+        radiate_labels_as_traced(scene, sensor_index, sensor, binding.dynamic(), frame_index));
     write_polar_power_exr(rec::frame_file(out + "/Navtech_Polar_power", n, "exr"), frame);
     if (opt.raw_if) write_raw_if_npy(rec::frame_file(out + "/raw_if", n, "npy"), frame);
     if (opt.oxford)

@@ -49,6 +49,15 @@ std::vector<recognition::RadiateLabel> radiate_labels(
     const std::vector<scenes::GroundTruthObject>& truth, const core::Pose& sensor_pose,
     const radar::PointSpreadWidths* footprint = nullptr);
 
+// Body labels (no footprint) of the scene's labelled objects where the scan shows them: each
+// object at the time the motion sector holding its azimuth was traced, relative to the sensor
+// pose at that time (RadarSensor::trace_time_s). Mid-scan labels are off by v_rel x dt, up to
+// 0.11 s x the relative speed with 8 sectors (3 m for oncoming cars at 50 km/h each).
+std::vector<recognition::RadiateLabel> radiate_labels_as_traced(const scenes::Scene& scene,
+                                                                std::size_t sensor_index,
+                                                                const radar::RadarSensor& sensor,
+                                                                bool dynamic, uint64_t frame_index);
+
 // One body label dilated by the point-spread widths as above.
 recognition::RadiateLabel radar_footprint_label(recognition::RadiateLabel body,
                                                 const radar::PointSpreadWidths& psf);

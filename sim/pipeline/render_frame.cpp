@@ -56,8 +56,9 @@ RadarFrameRender render_radar_frame(const scenes::Scene& scene, std::size_t sens
   out.cartesian_u8 =
       recognition::polar_to_cartesian(out.frame.polar_u8[0], layout.polar, layout.cartesian);
   out.ground_truth = scene.ground_truth(t_mid);
-  out.annotations = recognition::radiate_objects(
-      {radiate_labels(out.ground_truth, out.sensor_pose)}, layout.cartesian);
+  out.labels =
+      radiate_labels_as_traced(scene, sensor_index, sensor, binding.dynamic(), frame_index);
+  out.annotations = recognition::radiate_objects({out.labels}, layout.cartesian);
   out.config = {{"scene", scene.file},
                 {"sensor", scene.sensors.at(sensor_index).name},
                 {"radar", cfg.resolved},

@@ -36,6 +36,8 @@ struct RadarFrameRender {
   // annotations.json objects of this one frame (boxes[0]; empty when outside the image)
   std::vector<recognition::RadiateObject> annotations;
   std::vector<scenes::GroundTruthObject> ground_truth;  // labelled objects at mid-scan
+  // Their body labels where the scan shows them (radiate_labels_as_traced): the annotations'.
+  std::vector<recognition::RadiateLabel> labels;
   core::Json config;       // resolved sensor config, seed, time, attenuation, tracing
   core::Pose sensor_pose;  // world pose at mid-scan
   double time_s = 0;       // scan start

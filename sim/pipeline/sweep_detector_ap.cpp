@@ -77,8 +77,7 @@ std::vector<SweepRow> detector_ap_rows(const SweepConfig& c, const SweepPoint& p
       const RenderedScan r = render_radar_scan(scene, seq_seed, uint64_t(k));
       for (const rec::Detection& d : rec::detect_polar(r.frame.polar_u8.at(0), g, det))
         preds.push_back({frame, d.box_px, d.score, "object"});
-      for (const rec::RadiateLabel& l :
-           radiate_labels(scene.ground_truth(r.t_mid_s), r.sensor_pose))
+      for (const rec::RadiateLabel& l : r.labels)
         if (const auto b = rec::radiate_box(l, grid))
           truth.push_back({frame, rec::radiate_to_pixel_box(*b), 1.0, "object"});
     }

@@ -4,6 +4,9 @@
 
 #include <cmath>
 
+#include <opencv2/core.hpp>
+
+#include "recognition/polar_cartesian.h"
 #include "recognition/radiate_io.h"
 #include "recognition/rotated_box.h"
 #include "sensors/radar/presets.h"
@@ -11,6 +14,7 @@
 #include "sensors/radar/window.h"
 #include "sim/core/units.h"
 #include "sim/pipeline/radar_job.h"
+#include "sim/pipeline/render_frame.h"
 
 using namespace raysense;
 namespace rec = recognition;
@@ -139,4 +143,53 @@ TEST_CASE("radar footprint labels: check against the bundled real annotations (n
   INFO("mean IoU with the real boxes: body " << iou_body << ", footprint " << iou_foot);
   CHECK(iou_foot > 0.7);
   CHECK(iou_foot > iou_body + 0.15);
+}
+
+TEST_CASE("labels sit where the scan shows a moving object, not where it was at mid-scan",
+          "[labels]") {
+  // A trihedral (0.15 m edge, facing the radar) labelled "car" at (15, -5) m, az 18.4 deg: in
+  // motion sector 0 of 8 (steps 0-49), traced at 15.6 ms while the scan's middle is 125 ms. It
+  // moves at 20 m/s along +y, so at mid-scan it is 20 x 0.109 = 2.19 m further on than where the
+  // scan saw it. Reference: the brightest pixels of the rendered Cartesian frame (the reflector's
+  // apex, 0.1 m from its box centre). Tolerance 0.5 m: a 0.17 m range bin, a 0.9 deg step is
+  // 0.24 m at 15.8 m, plus the apex offset.
+  const double yaw_deg = core::rad_to_deg(std::atan2(5.0, -15.0));  // boresight at the radar
+  const core::Json scene_json = {
+      {"objects",
+       {{{"name", "reflector"},
+         {"class", "car"},
+         {"mesh", {{"builtin", "trihedral_square"}, {"params", {{"edge_m", 0.15}}}}},
+         {"material", "metal"},
+         {"movable", true},
+         {"velocity_m_s", {0, 20, 0}},
+         {"pose", {{"position_m", {15, -5, 1.8}}, {"yaw_deg", yaw_deg}}}}}},
+      {"sensors",
+       {{{"name", "radar"},
+         {"preset", "navtech_cts350x"},
+         {"pose", {{"position_m", {0, 0, 1.8}}}}}}}};
+  const scenes::Scene scene = scenes::parse_scene(scene_json, "moving_reflector.json");
+  const pipeline::RadarFrameRender r = pipeline::render_radar_frame(scene, 0, 0, 7, false);
+  REQUIRE(r.labels.size() == 1);
+  const cv::Mat& img = r.cartesian_u8;
+  // Centroid of the pixels within 3 grey of the brightest one in a 10 m window around (15, -5).
+  const rec::Point2 guess = rec::metres_to_pixel({15.0, -5.0}, r.cartesian);
+  const cv::Rect win(int(guess.x) - 30, int(guess.y) - 30, 60, 60);
+  double max_grey = 0;
+  cv::minMaxLoc(img(win), nullptr, &max_grey);
+  REQUIRE(max_grey > 100);
+  double su = 0, sv = 0, n = 0;
+  for (int v = win.y; v < win.y + win.height; ++v)
+    for (int u = win.x; u < win.x + win.width; ++u)
+      if (img.at<uint8_t>(v, u) >= max_grey - 3) su += u, sv += v, ++n;
+  const rec::Point2 seen = rec::pixel_to_metres({su / n, sv / n}, r.cartesian);
+  const rec::Point2 label = r.labels[0].centre_m;
+  const double err_m = std::hypot(label.x - seen.x, label.y - seen.y);
+  // The mid-scan label the pipeline wrote before: the same object 0.109 s later.
+  const auto mid =
+      pipeline::radiate_labels(scene.ground_truth(r.time_s + 0.5 * r.period_s), r.sensor_pose);
+  const double err_mid_m = std::hypot(mid.at(0).centre_m.x - seen.x, mid.at(0).centre_m.y - seen.y);
+  INFO("seen (" << seen.x << ", " << seen.y << ") m; label error " << err_m << " m, mid-scan "
+                << err_mid_m << " m");
+  CHECK(err_m < 0.5);
+  CHECK(err_mid_m > 1.5);
 }
