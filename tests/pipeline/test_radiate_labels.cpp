@@ -193,3 +193,30 @@ TEST_CASE("labels sit where the scan shows a moving object, not where it was at 
   CHECK(err_m < 0.5);
   CHECK(err_mid_m > 1.5);
 }
+
+TEST_CASE("scan steps and trace times of the motion sectors: hand-computed", "[labels]") {
+  // Navtech: 400 steps of 0.9 deg from 0.45 deg, 625 us each (4 Hz), 8 sectors of 50 steps.
+  const radar::RadarSensor sensor(radar::load_radar_preset("navtech_cts350x"), {});
+  const radar::ScanConfig& scan = sensor.config().scan;
+  CHECK(scan.nearest_step(0.45) == 0);
+  CHECK(scan.nearest_step(0.8) == 0);
+  CHECK(scan.nearest_step(1.0) == 1);
+  CHECK(scan.nearest_step(359.6) == 399);
+  CHECK(scan.nearest_step(-0.3) == 399);  // -0.3 deg = 359.7 deg
+  CHECK(scan.nearest_step(720.45) == 0);
+  CHECK(sensor.motion_sector_count(true) == 8);
+  CHECK(sensor.motion_sector_count(false) == 1);
+  // Sector s spans steps [50 s, 50 s + 50): traced at the middle of its 31.25 ms.
+  CHECK(sensor.trace_time_s(true, 0, 10) == Approx(0.015625).epsilon(1e-12));
+  CHECK(sensor.trace_time_s(true, 0, 49) == Approx(0.015625).epsilon(1e-12));
+  CHECK(sensor.trace_time_s(true, 0, 50) == Approx(0.046875).epsilon(1e-12));
+  CHECK(sensor.trace_time_s(true, 2, 399) == Approx(0.5 + 0.234375).epsilon(1e-12));
+  CHECK(sensor.trace_time_s(false, 0, 10) == Approx(0.125).epsilon(1e-12));
+  // A sector scan clamps azimuths beyond its ends to its end steps.
+  const core::Json patch = radar::sector_scan(10, -10, 21);
+  const radar::RadarSensor sector(
+      radar::load_radar_preset("navtech_cts350x", core::JsonView(patch, "test", "")), {});
+  CHECK(sector.config().scan.nearest_step(0.0) == 10);
+  CHECK(sector.config().scan.nearest_step(50.0) == 0);
+  CHECK(sector.config().scan.nearest_step(-50.0) == 20);
+}
