@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "sensors/radar/config_util.h"
+#include "sensors/radar/fft_plan.h"
 #include "sim/core/error.h"
 #include "sim/core/rng.h"
 #include "sim/core/units.h"
@@ -14,6 +15,7 @@ namespace raysense::radar {
 namespace {
 // Sub-keys that keep the leakage draws apart from other kSensorNoise users.
 constexpr uint64_t kLeakageFadingKey = 0x4C45414BULL;  // "LEAK"
+constexpr uint64_t kFrontEndNoiseKey = 0x464E4F49ULL;  // "FNOI": the pre-filter noise
 }  // namespace
 
 double thermal_noise_power_w(const WaveformConfig& w, double noise_figure_db) {
@@ -29,6 +31,38 @@ void add_thermal_noise(std::complex<double>* x, int n, double power_w, uint64_t 
   for (int i = 0; i < n; ++i) x[i] += amp * rng.complex_normal();
 }
 
+void add_highpassed_thermal_noise(std::complex<double>* x, const WaveformConfig& w, double power_w,
+                                  const IfHighpassConfig& hpf, uint64_t seed, uint64_t frame,
+                                  uint32_t azimuth, uint32_t rx, uint32_t chirp) {
+  const int n = w.samples;
+  core::CounterRng rng(seed, {frame, azimuth, rx, chirp, kFrontEndNoiseKey,
+                              static_cast<uint64_t>(core::Purpose::kNoise)});
+  // White noise drawn in the N-point DFT domain (bin variance N P) and shaped there: the record is
+  // a stationary Gaussian process of PSD P |H(f)|^2, as white noise after the filter's transient.
+  // DFT bin k holds f_k = k f_s / N, negative above N / 2 (complex I/Q: H(-f) = conj H(f)).
+  thread_local std::vector<std::complex<double>> spec, rec;
+  spec.resize(n);
+  rec.resize(n);
+  const double amp = std::sqrt(power_w / n);  // sqrt(N P) per bin, 1/N of the inverse DFT
+  const double s_hz_per_s = w.slope_hz_per_s();
+  for (int k = 0; k < n; ++k) {
+    const double f_hz = (k < (n + 1) / 2 ? k : k - n) * w.adc_rate_hz / n;
+    spec[k] = amp * rng.complex_normal() * if_highpass_gain(hpf, f_hz / s_hz_per_s);
+  }
+  FftPlan::get(n, FftPlan::Direction::kBackward)->execute(spec.data(), rec.data());
+  for (int i = 0; i < n; ++i) x[i] += rec[i];
+}
+
+void add_receiver_noise(std::complex<double>* x, const WaveformConfig& w, double power_w,
+                        const IfHighpassConfig& hpf, uint64_t seed, uint64_t frame,
+                        uint32_t azimuth, uint32_t rx, uint32_t chirp) {
+  const double front = hpf.enabled() ? hpf.front_end_noise_fraction : 0.0;
+  if (front > 0.0)
+    add_highpassed_thermal_noise(x, w, front * power_w, hpf, seed, frame, azimuth, rx, chirp);
+  if (front < 1.0)
+    add_thermal_noise(x, w.samples, (1.0 - front) * power_w, seed, frame, azimuth, rx, chirp);
+}
+
 int clip_to_full_scale(std::complex<double>* x, int n, double full_scale_dbw) {
   const double a = std::sqrt(core::db_to_power(full_scale_dbw));
   int clipped = 0;
@@ -42,10 +76,11 @@ int clip_to_full_scale(std::complex<double>* x, int n, double full_scale_dbw) {
 }
 
 IfHighpassConfig parse_if_highpass(const core::JsonView& v) {
-  detail::check_section_keys(v, {"order", "corner_range_m"});
+  detail::check_section_keys(v, {"order", "corner_range_m", "front_end_noise_fraction"});
   IfHighpassConfig c;
   c.order = static_cast<int>(detail::integer_in(v, "order", 1, 2));
   c.corner_range_m = detail::positive(v, "corner_range_m");
+  c.front_end_noise_fraction = v.number_or("front_end_noise_fraction", 0.0);
   try {
     c.check();
   } catch (const InputError& e) {

@@ -21,6 +21,21 @@ double thermal_noise_power_w(const WaveformConfig& w, double noise_figure_db);
 void add_thermal_noise(std::complex<double>* x, int n, double power_w, uint64_t seed,
                        uint64_t frame, uint32_t azimuth, uint32_t rx, uint32_t chirp);
 
+// Adds the front-end share of the thermal noise, generated before the IF high-pass: complex
+// Gaussian noise of E|n|^2 = power_w per sample before the filter, i.e. PSD power_w / f_s times
+// |H(f)|^2 after it (docs/radar_model.md "IF high-pass"), over the N-sample record. Counter RNG
+// keyed like add_thermal_noise plus its own key: thread-count independent.
+void add_highpassed_thermal_noise(std::complex<double>* x, const WaveformConfig& w, double power_w,
+                                  const IfHighpassConfig& hpf, uint64_t seed, uint64_t frame,
+                                  uint32_t azimuth, uint32_t rx, uint32_t chirp);
+
+// The receiver's thermal noise of power_w per sample (k T0 F f_s): the filter's
+// front_end_noise_fraction of it shaped by the IF high-pass, the rest white after the filter
+// (all of it white without a filter or with fraction 0: then exactly add_thermal_noise).
+void add_receiver_noise(std::complex<double>* x, const WaveformConfig& w, double power_w,
+                        const IfHighpassConfig& hpf, uint64_t seed, uint64_t frame,
+                        uint32_t azimuth, uint32_t rx, uint32_t chirp);
+
 // Receiver saturation at the ADC (IF amplifier / converter full scale): each of I and Q clipped to
 // [-A, A], A = sqrt(10^(full_scale_dbw / 10)) (a complex tone of power A^2 just touches full scale
 // and reads A^2 W in its range bin). Clipping bounds the strongest bins near full scale and

@@ -244,6 +244,10 @@ void IfHighpassConfig::check() const {
     throw InputError("", "/corner_range_m", core::Json(corner_range_m).dump(),
                      "a corner range in (0, 1e5) m");
   }
+  if (!(front_end_noise_fraction >= 0.0 && front_end_noise_fraction <= 1.0)) {
+    throw InputError("", "/front_end_noise_fraction", core::Json(front_end_noise_fraction).dump(),
+                     "a fraction of the thermal noise in [0, 1]");
+  }
 }
 
 std::complex<double> if_highpass_response(int order, double f_over_corner) {

@@ -34,6 +34,10 @@ enum class SynthesisMethod { kDirect, kGridded };
 struct IfHighpassConfig {
   int order = 0;                // 0: no filter; 1 or 2
   double corner_range_m = 0.0;  // range whose beat frequency is the -3 dB corner
+  // Share of the receiver's pass-band thermal noise (k T0 F f_s) generated before the filter (LNA /
+  // mixer), which the filter shapes by |H(f)|^2 like the signal; the rest (IF amplifier / ADC)
+  // enters after it, white. 0 (default): all noise after the filter.
+  double front_end_noise_fraction = 0.0;
   bool enabled() const { return order > 0; }
   void check() const;  // InputError at "/key"
 };

@@ -103,8 +103,8 @@ RadarFrame process_scan(const RadarConfig& cfg,
                                     static_cast<uint32_t>(c)),
                 x.data());
           }
-          add_thermal_noise(x.data(), n, noise_w, seed, frame_index, az, static_cast<uint32_t>(r),
-                            static_cast<uint32_t>(c));
+          add_receiver_noise(x.data(), w, noise_w, cfg.if_highpass, seed, frame_index, az,
+                             static_cast<uint32_t>(r), static_cast<uint32_t>(c));
           if (cfg.adc_saturates()) clip_to_full_scale(x.data(), n, cfg.adc_full_scale_dbw);
           if (options.keep_raw_if) {
             std::complex<float>* dst =

@@ -11,6 +11,7 @@
 #include "sensors/radar/if_synthesis.h"
 #include "sensors/radar/presets.h"
 #include "sensors/radar/range_processing.h"
+#include "sensors/radar/window.h"
 #include "sim/core/error.h"
 #include "sim/core/rng.h"
 #include "sim/core/units.h"
@@ -286,4 +287,72 @@ TEST_CASE("receiver_chain.if_highpass is strict", "[radar][if_highpass][preset]"
         "/receiver_chain/if_highpass/order");
   CHECK(location(R"({"receiver_chain": {"if_highpass": {"order": 1, "corner_range_m": -1}}})") ==
         "/receiver_chain/if_highpass/corner_range_m");
+  CHECK(location(R"({"receiver_chain": {"if_highpass": {"order": 2, "corner_range_m": 40,
+                     "front_end_noise_fraction": 1.5}}})") ==
+        "/receiver_chain/if_highpass/front_end_noise_fraction");
+  CHECK(location(R"({"receiver_chain": {"if_highpass": {"order": 2, "corner_range_m": 40,
+                     "front_end_noise_fraction": "all"}}})") ==
+        "/receiver_chain/if_highpass/front_end_noise_fraction");
+  const auto split = core::Json::parse(R"({"receiver_chain": {"if_highpass": {"order": 2,
+      "corner_range_m": 40, "front_end_noise_fraction": 0.25}}})");
+  CHECK(load_radar_preset("navtech_cts350x", core::JsonView(split, "ov.json"))
+            .if_highpass.front_end_noise_fraction == 0.25);
+}
+
+TEST_CASE("IF high-pass: front-end noise is shaped by |H|^2, the post-filter noise stays white",
+          "[radar][if_highpass][noise]") {
+  // Closed form: noise of power P per sample generated before the filter has PSD P / f_s, after
+  // it P |H(f)|^2 / f_s, |H|^2 = x^4 / (1 + x^4) (order 2, x = f / f_c = R / R_c). A range bin of
+  // the windowed, zero-padded FFT sees that PSD through its window kernel: E P[k] / E P_white[k]
+  // = sum_m |H(f_m)|^2 |W_m(k)|^2 / sum_m |W_m(k)|^2 over the N DFT frequencies f_m = m f_s / N,
+  // |W_m(k)| = |sum_n w[n] e^{j 2 pi n (m / N - k / K)}| (direct sum here, not the FFT). With a
+  // front-end fraction phi the bin reads P_white[k] (phi ratio(k) + 1 - phi). Mean of 2000
+  // records: each bin's power is exponential, so its mean has 2.2 % (0.1 dB) standard error;
+  // tolerance 0.45 dB (4.5 sigma), at ranges whose ratio spans 5 to 50 dB.
+  const RadarConfig cfg = load_radar_preset("navtech_cts350x");
+  const WaveformConfig& w = cfg.waveform;
+  const RangeProcessor dsp(w, cfg.processing);
+  const int n = w.samples, k_fft = dsp.fft_size();
+  const double p_w = 1e-12, r_c_m = 100.0;
+  const std::vector<double> win = make_window(cfg.processing.window, n);
+  auto ratio = [&](int k) {
+    double num = 0, den = 0;
+    for (int m = 0; m < n; ++m) {
+      const int ms = m < (n + 1) / 2 ? m : m - n;
+      cd acc(0, 0);
+      for (int t = 0; t < n; ++t)
+        acc += win[t] *
+               std::polar(1.0, 2 * core::kPi * t *
+                                   (static_cast<double>(ms) / n - static_cast<double>(k) / k_fft));
+      const double x4 = std::pow(std::abs(ms * w.adc_rate_hz / n) /
+                                     (2 * w.slope_hz_per_s() * r_c_m / core::kSpeedOfLight_m_s),
+                                 4);
+      num += x4 / (1 + x4) * std::norm(acc);
+      den += std::norm(acc);
+    }
+    return num / den;
+  };
+  for (double phi : {1.0, 0.3}) {
+    IfHighpassConfig hpf{2, r_c_m};
+    hpf.front_end_noise_fraction = phi;
+    std::vector<double> power(dsp.range_bins(), 0.0);
+    std::vector<cd> x(n);
+    const int records = 2000;
+    for (int c = 0; c < records; ++c) {
+      std::fill(x.begin(), x.end(), cd(0, 0));
+      add_receiver_noise(x.data(), w, p_w, hpf, 11, 0, static_cast<uint32_t>(c), 0, 0);
+      dsp.accumulate_power(x.data(), power.data());
+    }
+    for (double range_m : {7.0, 15.0, 30.0, 60.0, 95.0}) {
+      const int k = static_cast<int>(std::lround(range_m / dsp.range_bin_m()));
+      const double expect_w = dsp.noise_bin_power_w(p_w) * (phi * ratio(k) + 1.0 - phi);
+      INFO("front-end fraction " << phi << ", range " << range_m << " m, bin " << k);
+      CHECK(10 * std::log10(power[k] / records / expect_w) == Approx(0.0).margin(0.45));
+    }
+  }
+  // Fraction 0 (the default) is the white post-filter noise of add_thermal_noise, bit for bit.
+  std::vector<cd> a(n), b(n);
+  add_receiver_noise(a.data(), w, p_w, IfHighpassConfig{2, r_c_m}, 3, 1, 2, 0, 1);
+  add_thermal_noise(b.data(), n, p_w, 3, 1, 2, 0, 1);
+  CHECK(a == b);
 }
