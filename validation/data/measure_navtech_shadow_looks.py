@@ -36,6 +36,8 @@ def main(folder, frames):
                 sectors.append((np.median(s), s.ravel()))
     sectors.sort(key=lambda t: t[0])
     dark = np.concatenate([s for _, s in sectors[:len(sectors) // 10]])
+    # Each dark sector relative to its own median (removes the spread between sector levels).
+    dark_rel = np.concatenate([s - m for m, s in sectors[:len(sectors) // 10]])
     bg = a[:, r0:, :].ravel()
     print("frames %d-%d of %s, %d dark sectors of %d" % (frames[0], frames[1], folder,
                                                         len(sectors) // 10, len(sectors)))
@@ -48,6 +50,9 @@ def main(folder, frames):
         q = np.percentile(v, QS) - np.median(v)
         for s in (2.8, 3.16):
             print("%-14s %4.2f %s" % (name, s, " ".join("%5.1f" % (x / s) for x in q)))
+    for s in (2.8, 3.16):
+        q = np.percentile(dark_rel, QS)
+        print("%-14s %4.2f %s" % ("dark, own med.", s, " ".join("%5.1f" % (x / s) for x in q)))
     for looks in (1, 2, 4):
         print("noise, %d look%s    %s" % (looks, "s" if looks > 1 else " ",
                                           " ".join("%5.1f" % x for x in gamma_quantiles_db(looks))))
