@@ -1,8 +1,9 @@
 // Google Benchmark of the radar on the street example (scene sensor "radar", Navtech CTS350-X
 // preset: 400 azimuth steps, 3 bounces): one full scan with the trace scene prebuilt (scene
 // build excluded), split into trace / fused weighting + synthesis / signal chain; the engine
-// against bare Embree on exactly the rays it cast (recorded once by kind: primary, bounce,
-// visibility; replayed with TraceScene::replay_*, interleaved with the scans); and the signal
+// against bare Embree on exactly the Embree queries it issued (recorded once by kind and query
+// type: primary, bounce, visibility walks' rtcIntersect1, visibility rtcOccluded1; replayed
+// with TraceScene::replay_*, interleaved with the scans); and the signal
 // chain alone (IF synthesis + range FFT + output stage, process_scan on the scan's paths).
 // Figures: bench/README.md.
 #include <benchmark/benchmark.h>
@@ -20,6 +21,7 @@
 #include "scenes/scene.h"
 #include "sensors/radar/process_scan.h"
 #include "sensors/radar/radar_sensor.h"
+#include "sensors/radar/ray_replay.h"
 #include "sensors/radar/sbr_engine.h"
 #include "sim/core/parallel.h"
 #include "sim/core/units.h"
@@ -49,6 +51,7 @@ struct Street {
     radar::RadarRenderOptions opt;
     opt.ray_log = &rays;
     sensor->render(binding->view(), pose, scene.seed, 0, opt);
+    radar::expand_visibility_queries(tracer(), binding->view().surfaces, rays);
   }
   const trace::TraceScene& tracer() { return *binding->view().trace; }
 };
@@ -58,10 +61,10 @@ Street& street() {
   return s;
 }
 
-// Bare-Embree replay of one scan's rays, seconds per kind.
+// Bare-Embree replay of one scan's Embree queries as issued, seconds per kind.
 struct Replay {
-  double primary = 0, bounce = 0, visibility = 0;
-  double total() const { return primary + bounce + visibility; }
+  double primary = 0, bounce = 0, visibility_intersect = 0, visibility_occluded = 0;
+  double total() const { return primary + bounce + visibility_intersect + visibility_occluded; }
 };
 Replay replay(Street& s) {
   auto time = [](auto&& f) {
@@ -72,7 +75,8 @@ Replay replay(Street& s) {
   Replay r;
   r.primary = time([&] { s.tracer().replay_intersect(s.rays.primary); });
   r.bounce = time([&] { s.tracer().replay_intersect(s.rays.bounce); });
-  r.visibility = time([&] { s.tracer().replay_occluded(s.rays.visibility); });
+  r.visibility_intersect = time([&] { s.tracer().replay_intersect(s.rays.visibility_intersect); });
+  r.visibility_occluded = time([&] { s.tracer().replay_occluded(s.rays.visibility_occluded); });
   return r;
 }
 
@@ -94,14 +98,15 @@ void BM_RadarScan(benchmark::State& state) {
     state.ResumeTiming();
     raw_sum.primary += r.primary;
     raw_sum.bounce += r.bounce;
-    raw_sum.visibility += r.visibility;
+    raw_sum.visibility_intersect += r.visibility_intersect;
+    raw_sum.visibility_occluded += r.visibility_occluded;
     sum.trace_s += st.trace_s;
     sum.weight_s += st.weight_s;
     sum.signal_s += st.signal_s;
     last = st;
   }
   const double n = double(state.iterations());
-  const double rays = double(s.rays.size());
+  const double rays = double(s.rays.queries());
   state.counters["azimuths"] = double(s.sensor->config().scan.azimuth_count);
   state.counters["trace_ms"] = 1e3 * sum.trace_s / n;
   state.counters["weight_ms"] = 1e3 * sum.weight_s / n;
@@ -109,11 +114,14 @@ void BM_RadarScan(benchmark::State& state) {
   state.counters["primary_rays"] = double(s.rays.primary.size());
   state.counters["bounce_rays"] = double(s.rays.bounce.size());
   state.counters["vis_rays"] = double(s.rays.visibility.size());
+  state.counters["vis_intersect_queries"] = double(s.rays.visibility_intersect.size());
+  state.counters["vis_occluded_queries"] = double(s.rays.visibility_occluded.size());
   state.counters["paths"] = double(last.sbr.paths);
   state.counters["weighted_paths"] = double(last.weighted_paths);
   state.counters["raw_primary_ms"] = 1e3 * raw_sum.primary / n;
   state.counters["raw_bounce_ms"] = 1e3 * raw_sum.bounce / n;
-  state.counters["raw_vis_ms"] = 1e3 * raw_sum.visibility / n;
+  state.counters["raw_vis_intersect_ms"] = 1e3 * raw_sum.visibility_intersect / n;
+  state.counters["raw_vis_occluded_ms"] = 1e3 * raw_sum.visibility_occluded / n;
   state.counters["engine_rays_per_s"] = rays * n / sum.trace_s;
   state.counters["raw_rays_per_s"] = rays * n / raw_sum.total();
   state.counters["engine_over_raw"] = raw_sum.total() / sum.trace_s;
@@ -126,25 +134,28 @@ BENCHMARK(BM_RadarScan)
     ->UseRealTime()
     ->MinTime(0.5);
 
-// Bare Embree on the engine's recorded rays of one kind. Args: kind (0 primary, 1 bounce,
-// 2 visibility), threads.
+// Bare Embree on the engine's recorded queries of one kind. Args: kind (0 primary, 1 bounce,
+// 2 visibility walks' rtcIntersect1, 3 visibility rtcOccluded1), threads.
 void BM_Replay(benchmark::State& state) {
   core::ThreadScope threads(int(state.range(1)));
   Street& s = street();
   const int kind = int(state.range(0));
-  const auto& rays = kind == 0 ? s.rays.primary : kind == 1 ? s.rays.bounce : s.rays.visibility;
+  const auto& rays = kind == 0   ? s.rays.primary
+                     : kind == 1 ? s.rays.bounce
+                     : kind == 2 ? s.rays.visibility_intersect
+                                 : s.rays.visibility_occluded;
   std::size_t n = 0;
   for (auto _ : state) {
-    n = kind == 2 ? s.tracer().replay_occluded(rays) : s.tracer().replay_intersect(rays);
+    n = kind == 3 ? s.tracer().replay_occluded(rays) : s.tracer().replay_intersect(rays);
     benchmark::DoNotOptimize(n);
   }
   state.counters["rays"] = double(rays.size());
-  state.counters["hit_fraction"] = double(n) / double(rays.size());
+  state.counters["hit_fraction"] = rays.empty() ? 0.0 : double(n) / double(rays.size());
   state.counters["rays_per_s"] =
       benchmark::Counter(double(rays.size()), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_Replay)
-    ->ArgsProduct({{0, 1, 2}, {1, 2}})
+    ->ArgsProduct({{0, 1, 2, 3}, {1, 2}})
     ->ArgNames({"kind", "threads"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
@@ -187,10 +198,12 @@ void BM_TracePaths(benchmark::State& state) {
     benchmark::DoNotOptimize(paths.data());
   }
   state.counters["paths"] = double(st.paths);
-  state.counters["rays"] = double(st.closest_hit_rays + st.visibility_rays);
-  state.counters["rays_per_s"] =
-      benchmark::Counter(double(st.closest_hit_rays + st.visibility_rays),
-                         benchmark::Counter::kIsIterationInvariantRate);
+  // The Embree queries of the same ring (the logged scan's; visibility walks' steps are in
+  // closest_hit_rays, so closest_hit_rays + visibility_rays would count them twice).
+  const double queries = double(s.rays.queries());
+  state.counters["queries"] = queries;
+  state.counters["queries_per_s"] =
+      benchmark::Counter(queries, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_TracePaths)
     ->Arg(1)

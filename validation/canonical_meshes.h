@@ -26,6 +26,22 @@ inline void add_quad(TriangleMesh& m, Vec3f a, Vec3f b, Vec3f c, Vec3f d) {
   m.triangles.push_back({i, i + 2, i + 3});
 }
 
+// Closed axis-aligned box [lo, hi] wound outward (scattering volumes need a closed mesh whose
+// winding tells entry from exit).
+inline TriangleMesh closed_box(const Vec3f& lo, const Vec3f& hi) {
+  TriangleMesh m;
+  auto v = [&](int i) {
+    return Vec3f(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
+  };
+  add_quad(m, v(0), v(2), v(3), v(1));  // z = lo, normal -z
+  add_quad(m, v(4), v(5), v(7), v(6));  // z = hi, normal +z
+  add_quad(m, v(0), v(1), v(5), v(4));  // y = lo, normal -y
+  add_quad(m, v(2), v(6), v(7), v(3));  // y = hi, normal +y
+  add_quad(m, v(0), v(4), v(6), v(2));  // x = lo, normal -x
+  add_quad(m, v(1), v(3), v(7), v(5));  // x = hi, normal +x
+  return m;
+}
+
 // Right-angle dihedral opening toward +x: corner line along z through the origin, plates of
 // width w at +-45 deg from the x axis, height h.
 inline TriangleMesh dihedral(float w, float h) {

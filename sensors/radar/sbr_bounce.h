@@ -69,9 +69,10 @@ inline double ray_epsilon(const core::Vec3d& p) {
 // Amplitude transmission of a visibility ray through a scene with scattering volumes: 0 when an
 // opaque surface blocks it, otherwise exp(-kappa_e L / 2) over the lengths L it runs inside
 // volumes (foliage shadows partially). Scenes without volumes use one occlusion query instead.
+// `log` (benchmarks) receives every closest-hit query of the walk as cast.
 inline double ray_transmission(const trace::TraceScene& scene,
                                const std::vector<EmSurface>& surfaces, const trace::Ray& ray,
-                               std::size_t* rays_cast) {
+                               std::size_t* rays_cast, std::vector<trace::Ray>* log = nullptr) {
   trace::Ray r = ray;
   const core::Vec3d d = ray.direction.cast<double>().normalized();
   double optical = 0;  // kappa_e L summed
@@ -81,6 +82,7 @@ inline double ray_transmission(const trace::TraceScene& scene,
   for (int i = 0; i < 2 * kMaxVolumeCrossings; ++i) {
     const trace::Hit h = scene.intersect(r, false);
     if (rays_cast) ++*rays_cast;
+    if (log) log->push_back(r);
     if (!h.valid()) break;
     const EmSurface* s = h.material_id < surfaces.size() ? &surfaces[h.material_id] : nullptr;
     if (!s || !s->volume) return 0.0;

@@ -89,14 +89,18 @@ struct ScatterPath {
 
 struct SbrStats {
   std::size_t tubes = 0, hits = 0, paths = 0;
-  std::size_t visibility_rays = 0;   // occlusion queries actually cast
-  std::size_t closest_hit_rays = 0;  // every intersect query (primary and bounces)
+  // Visibility rays cast: each is one occlusion query, or, in scenes with scattering volumes, a
+  // walk of closest-hit queries (counted in closest_hit_rays).
+  std::size_t visibility_rays = 0;
+  std::size_t closest_hit_rays = 0;  // every intersect query (primary, bounces, volume walks)
 };
 
 // Traces every tube of `grid` and returns its paths in a deterministic order (independent of
-// the thread count). `log` (benchmarks) receives every ray cast, by kind, in the same
-// deterministic order. `surfaces` is indexed by material id; `object_poses` (world_from_object,
-// indexed by object id) fixes diffuse scatterers to their surfaces.
+// the thread count). `log` (benchmarks) receives every closest-hit query of the tubes and every
+// visibility ray, in the same deterministic order (expand_visibility_queries, ray_replay.h,
+// gives the queries of the visibility rays). `surfaces` is indexed by material id;
+// `object_poses` (world_from_object, indexed by object id) fixes diffuse scatterers to their
+// surfaces.
 std::vector<ScatterPath> trace_paths(const trace::TraceScene& scene,
                                      const std::vector<EmSurface>& surfaces,
                                      const std::vector<core::Pose>& object_poses,

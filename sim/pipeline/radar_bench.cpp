@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "sensors/radar/ray_replay.h"
 #include "sim/core/parallel.h"
 #include "sim/pipeline/radar_scene_view.h"
 #include "sim/trace/ray_log.h"
@@ -56,13 +57,20 @@ RadarBenchResult bench_radar(const scenes::Scene& scene, std::size_t sensor_inde
   {
     radar::RadarRenderOptions opt;
     opt.ray_log = &log;
-    sensor.render(binding->view(), pose, scene.seed, 0, opt);
+    radar::RadarRenderStats st;
+    sensor.render(binding->view(), pose, scene.seed, 0, opt, &st);
+    r.engine_closest_hit_queries = st.sbr.closest_hit_rays;
   }
+  // The queries behind the visibility rays (each step of a walk through foliage, or one
+  // occlusion query), checked against the engine's own count of its closest-hit queries.
+  radar::expand_visibility_queries(tracer, binding->view().surfaces, log);
   r.primary.rays = log.primary.size();
   r.bounce.rays = log.bounce.size();
-  r.visibility.rays = log.visibility.size();
+  r.visibility_intersect.rays = log.visibility_intersect.size();
+  r.visibility_occluded.rays = log.visibility_occluded.size();
+  r.visibility_rays = log.visibility.size();
 
-  std::vector<double> scan, trace_t, weight, signal, raw_p, raw_b, raw_v;
+  std::vector<double> scan, trace_t, weight, signal, raw_p, raw_b, raw_vi, raw_vo;
   auto run_engine = [&] {
     radar::RadarRenderStats st;
     scan.push_back(seconds([&] { sensor.render(binding->view(), pose, scene.seed, 0, {}, &st); }));
@@ -77,7 +85,8 @@ RadarBenchResult bench_radar(const scenes::Scene& scene, std::size_t sensor_inde
   auto run_raw = [&] {
     raw_p.push_back(seconds([&] { tracer.replay_intersect(log.primary); }));
     raw_b.push_back(seconds([&] { tracer.replay_intersect(log.bounce); }));
-    raw_v.push_back(seconds([&] { tracer.replay_occluded(log.visibility); }));
+    raw_vi.push_back(seconds([&] { tracer.replay_intersect(log.visibility_intersect); }));
+    raw_vo.push_back(seconds([&] { tracer.replay_occluded(log.visibility_occluded); }));
   };
   // Interleaved, alternating which side goes first, so load drifts hit both alike.
   for (int i = 0; i < r.repeats; ++i) {
@@ -95,7 +104,8 @@ RadarBenchResult bench_radar(const scenes::Scene& scene, std::size_t sensor_inde
   r.signal_s = median(signal);
   r.primary.raw_s = median(raw_p);
   r.bounce.raw_s = median(raw_b);
-  r.visibility.raw_s = median(raw_v);
+  r.visibility_intersect.raw_s = median(raw_vi);
+  r.visibility_occluded.raw_s = median(raw_vo);
   r.load_after = load_1min();
   return r;
 }
@@ -115,20 +125,28 @@ std::string format_radar_bench(const RadarBenchResult& r) {
        r.scan_s * 1e3, r.trace_s * 1e3, r.weight_s * 1e3, r.signal_s * 1e3);
   line("tubes / hits                %zu / %zu\n", r.tubes, r.hits);
   line("paths / weighted paths      %zu / %zu\n", r.paths, r.weighted_paths);
-  line("rays cast by the engine, replayed with bare Embree (rtcIntersect1 / rtcOccluded1, TBB):\n");
+  line("Embree queries the engine issued, replayed as issued with bare Embree (TBB):\n");
   auto kind = [&](const char* name, const RayKindFigure& k) {
-    line("  %-12s %9zu rays  bare %7.1f ms = %6.2f Mrays/s  (%4.1f %% of engine trace time)\n",
-         name, k.rays, k.raw_s * 1e3, k.raw_s > 0 ? k.rays / k.raw_s / 1e6 : 0.0,
+    line("  %-22s %9zu  bare %7.1f ms = %6.2f Mq/s  (%4.1f %% of engine trace time)\n", name,
+         k.rays, k.raw_s * 1e3, k.raw_s > 0 ? k.rays / k.raw_s / 1e6 : 0.0,
          100 * k.raw_s / r.trace_s);
   };
-  kind("primary", r.primary);
-  kind("bounce", r.bounce);
-  kind("visibility", r.visibility);
-  line("  %-12s %9zu rays  bare %7.1f ms = %6.2f Mrays/s\n", "all", r.rays(), r.raw_s() * 1e3,
+  kind("primary   rtcIntersect1", r.primary);
+  kind("bounce    rtcIntersect1", r.bounce);
+  kind("visib.    rtcIntersect1", r.visibility_intersect);
+  kind("visib.    rtcOccluded1", r.visibility_occluded);
+  line("  %-22s %9zu  bare %7.1f ms = %6.2f Mq/s\n", "all", r.rays(), r.raw_s() * 1e3,
        r.rays() / r.raw_s() / 1e6);
-  line("engine                      %.2f Mrays/s over its trace time %.1f ms\n",
+  line("  (visibility: %zu rays; in scenes with volumes each is a walk of rtcIntersect1)\n",
+       r.visibility_rays);
+  line("  rtcIntersect1 replayed %zu, counted by the engine %zu (%s)\n",
+       r.primary.rays + r.bounce.rays + r.visibility_intersect.rays, r.engine_closest_hit_queries,
+       r.primary.rays + r.bounce.rays + r.visibility_intersect.rays == r.engine_closest_hit_queries
+           ? "the same"
+           : "MISMATCH");
+  line("engine                      %.2f Mq/s over its trace time %.1f ms\n",
        r.rays() / r.trace_s / 1e6, r.trace_s * 1e3);
-  line("engine / bare Embree        %.0f %% (same rays, same scene, interleaved)\n",
+  line("engine / bare Embree        %.1f %% (same queries, same scene, interleaved)\n",
        100 * r.engine_over_raw());
   return out;
 }

@@ -1,7 +1,8 @@
 // Radar performance on a reference scene (`raysense bench`, bench/): the full scan split into
 // trace / fused weighting + synthesis / signal chain, and the engine against bare Embree on
-// exactly the rays the engine cast (recorded once, replayed by kind), the two interleaved run by
-// run so machine load affects both alike. Figures are medians over the repetitions.
+// exactly the Embree queries the engine issued (recorded once, replayed by kind and query type),
+// the two interleaved run by run so machine load affects both alike. Figures are medians over the
+// repetitions.
 #pragma once
 
 #include <string>
@@ -11,8 +12,8 @@
 namespace raysense::pipeline {
 
 struct RayKindFigure {
-  std::size_t rays = 0;  // cast by the engine in one scan
-  double raw_s = 0;      // median bare-Embree replay time of those rays
+  std::size_t rays = 0;  // Embree queries of this kind the engine issued in one scan
+  double raw_s = 0;      // median bare-Embree replay time of exactly those queries
 };
 
 struct RadarBenchResult {
@@ -22,10 +23,19 @@ struct RadarBenchResult {
   double scene_build_s = 0;
   double scan_s = 0, trace_s = 0, weight_s = 0, signal_s = 0;  // medians
   std::size_t tubes = 0, hits = 0, paths = 0, weighted_paths = 0;
-  RayKindFigure primary, bounce, visibility;  // closest-hit, closest-hit, occlusion
-  std::size_t rays() const { return primary.rays + bounce.rays + visibility.rays; }
-  double raw_s() const { return primary.raw_s + bounce.raw_s + visibility.raw_s; }
-  // Engine speed relative to bare Embree on the same rays: raw replay time / engine trace time.
+  // rtcIntersect1: primary, bounce, the visibility walks' steps (scenes with volumes);
+  // rtcOccluded1: visibility in scenes without volumes (trace::RayLog).
+  RayKindFigure primary, bounce, visibility_intersect, visibility_occluded;
+  std::size_t visibility_rays = 0;             // visibility rays behind those queries
+  std::size_t engine_closest_hit_queries = 0;  // the engine's own count (SbrStats), the check
+  std::size_t rays() const {
+    return primary.rays + bounce.rays + visibility_intersect.rays + visibility_occluded.rays;
+  }
+  double raw_s() const {
+    return primary.raw_s + bounce.raw_s + visibility_intersect.raw_s + visibility_occluded.raw_s;
+  }
+  // Engine speed relative to bare Embree on the same queries: raw replay time / engine trace
+  // time.
   double engine_over_raw() const { return raw_s() / trace_s; }
 };
 

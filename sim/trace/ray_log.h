@@ -1,5 +1,7 @@
-// The rays an engine actually cast, by kind, so a benchmark can replay exactly those rays with
-// bare Embree (TraceScene::replay_intersect / replay_occluded) and compare like with like.
+// The Embree queries an engine issued, by kind and by query type, so a benchmark can replay
+// exactly those calls with bare Embree (TraceScene::replay_intersect / replay_occluded) and
+// compare like with like. Every query is logged as the Ray it was cast with (origin, direction,
+// t_near, t_far); the engines cast with the default context (no filter, no flags).
 #pragma once
 
 #include <vector>
@@ -9,15 +11,31 @@
 namespace raysense::trace {
 
 struct RayLog {
-  std::vector<Ray> primary;     // first closest-hit query of each tube
-  std::vector<Ray> bounce;      // closest-hit queries after a reflection
-  std::vector<Ray> visibility;  // occlusion queries (toward receivers, ground-image legs)
+  // Closest-hit queries (rtcIntersect1).
+  std::vector<Ray> primary;  // first query of each tube (and the adaptive density's probes)
+  std::vector<Ray> bounce;   // after a reflection, and the chord through a scattering volume
+  // Visibility rays (toward a receiver, ground-image legs) as the engine asked for them. Each is
+  // one occlusion query, or, in a scene with scattering volumes, a walk of closest-hit queries
+  // past each volume face; the engine logs the ray, not its queries (logging inside the walk
+  // would change the code of its hot loop), and radar::expand_visibility_queries fills the two
+  // lists below with the queries it issued for them.
+  std::vector<Ray> visibility;
+  std::vector<Ray> visibility_intersect;  // rtcIntersect1: every step of every walk
+  std::vector<Ray> visibility_occluded;   // rtcOccluded1
 
-  std::size_t size() const { return primary.size() + bounce.size() + visibility.size(); }
+  std::size_t intersect_queries() const {
+    return primary.size() + bounce.size() + visibility_intersect.size();
+  }
+  std::size_t queries() const { return intersect_queries() + visibility_occluded.size(); }
   void append(const RayLog& o) {
-    primary.insert(primary.end(), o.primary.begin(), o.primary.end());
-    bounce.insert(bounce.end(), o.bounce.begin(), o.bounce.end());
-    visibility.insert(visibility.end(), o.visibility.begin(), o.visibility.end());
+    auto cat = [](std::vector<Ray>& a, const std::vector<Ray>& b) {
+      a.insert(a.end(), b.begin(), b.end());
+    };
+    cat(primary, o.primary);
+    cat(bounce, o.bounce);
+    cat(visibility, o.visibility);
+    cat(visibility_intersect, o.visibility_intersect);
+    cat(visibility_occluded, o.visibility_occluded);
   }
 };
 

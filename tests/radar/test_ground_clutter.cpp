@@ -39,19 +39,7 @@ double median(std::vector<double> v) {
 }
 
 // A closed box [lo, hi] with outward winding (scattering volumes need it).
-Placed box(const Vec3f& lo, const Vec3f& hi) {
-  Placed p;
-  auto v = [&](int i) {
-    return Vec3f(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
-  };
-  add_quad(p.mesh, v(0), v(2), v(3), v(1));  // z = lo, normal -z
-  add_quad(p.mesh, v(4), v(5), v(7), v(6));  // z = hi, normal +z
-  add_quad(p.mesh, v(0), v(1), v(5), v(4));  // y = lo, normal -y
-  add_quad(p.mesh, v(2), v(6), v(7), v(3));  // y = hi, normal +y
-  add_quad(p.mesh, v(0), v(4), v(6), v(2));  // x = lo, normal -x
-  add_quad(p.mesh, v(1), v(3), v(7), v(5));  // x = hi, normal +x
-  return p;
-}
+Placed box(const Vec3f& lo, const Vec3f& hi) { return Placed{closed_box(lo, hi), {}}; }
 
 // Gain-free SBR paths of `world` seen from (0, 0, h), range-processed like the Navtech (same
 // waveform, synthesis, Hann window) in `sectors` separate azimuth sectors around +x: one speckle
