@@ -345,7 +345,7 @@ void trace_paths(const trace::TraceScene& scene, const std::vector<EmSurface>& s
                   const Vec3d erx = polarisation_vector(arrival_dir, cfg.horizontal_pol);
                   const cd proj = erx.cast<cd>().dot(E_out_scale_dir) * field_factor;
                   const cd S = pref * proj * ob * F;
-                  if (std::abs(S) == 0) return;
+                  if (S.real() == 0 && S.imag() == 0) return;  // |S| = 0 without a hypot
                   ScatterPath ps = new_path(az, el, r, c, arrival_dir, PathKind::kSpecular);
                   ps.delay_s = (R_t + R_leg) / core::kSpeedOfLight_m_s;
                   ps.amplitude = std::conj(lambda / (4 * core::kPi) * S / (R_t * R_leg));
